@@ -100,6 +100,20 @@ TEST(MemoryEstimate, CountsEqualBuildIceCoverForSmallAndOddScenes) {
   EXPECT_EQ(estimate_memory(p).bonds, 2);
 }
 
+TEST(MemoryEstimate, ExplicitLayersOverrideTheDiameterInTheLatticeAndTheEstimate) {
+  Params p;
+  p.ice.length = 12, p.ice.width = 6, p.ice.thickness = 0.9, p.ice.particle_diameter = 0.3;  // would be 3 layers
+  p.ice.layers = 1;  // one layer of 0.9 m spheres instead
+  expect_counts_match(p);
+  EXPECT_EQ(estimate_memory(p).layers, 1);
+  EXPECT_DOUBLE_EQ(estimate_memory(p).diameter, 0.9);
+  p.ice.layers = 2;
+  expect_counts_match(p);
+  EXPECT_DOUBLE_EQ(estimate_memory(p).diameter, 0.45);
+  p.ice.layers = 1.5;  // not a whole number of layers
+  EXPECT_THROW(validate(p), SceneError);
+}
+
 // The whole estimate against the memory a real simulation takes. The estimate provisions
 // kPairsPerParticle = 13 contact pairs per particle (rubble plus vector growth) while a
 // fresh lattice lists only its 3 face-neighbour pairs per particle, so at t = 0 the

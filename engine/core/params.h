@@ -11,6 +11,7 @@ struct IceParams {
   double width = 50.0;                // m, along y (Table 2)
   double thickness = 0.6;             // m (Table 2)
   double particle_diameter = 0.3;     // m, requested; adjusted so whole layers fill the thickness
+  double layers = 0;                  // whole layers through the thickness; 0 = round(thickness / particle_diameter)
   double density = 970.0;             // kg/m^3 (Table 2)
   double start_x = 0.0;               // m, x of the cover's near edge (the ship enters here)
   double spacing_ratio = 1.0;         // lattice spacing over diameter; < 1 starts the spheres overlapping

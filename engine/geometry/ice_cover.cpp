@@ -1,10 +1,17 @@
 #include "geometry/ice_cover.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
 namespace icedem {
+
+int lattice_layers(const IceParams& ice) {
+  if (ice.layers >= 1) return static_cast<int>(std::min(ice.layers, 2147483647.0));
+  const double ratio = ice.thickness / ice.particle_diameter;
+  return ratio >= 2147483647.0 ? INT_MAX : std::max(1, static_cast<int>(std::lround(ratio)));
+}
 
 double submerged_volume(double r, double z) {
   const double h = std::clamp(r - z, 0.0, 2 * r);  // depth of the cap below the water line
@@ -45,7 +52,7 @@ void set_sphere(Particles& P, int k, const Vec3& x, double r, double rho) {
 
 IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
   IceCover c;
-  c.layers = std::max(1, static_cast<int>(std::lround(p.ice.thickness / p.ice.particle_diameter)));
+  c.layers = lattice_layers(p.ice);
   // Spheres of diameter h / layers; the lattice spacing d is that times ice.spacing_ratio
   // (1 by default: neighbours just touch; below 1 they start overlapping).
   c.diameter = p.ice.thickness / c.layers;

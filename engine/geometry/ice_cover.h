@@ -16,6 +16,10 @@ struct IceCover {
   double z_bottom = 0;             // m, z of the cover's underside
 };
 
+// Layers through the thickness: ice.layers when set, else round(h / d) clamped to >= 1.
+// The sphere diameter is then h / layers. build_ice_cover and the memory estimate share it.
+int lattice_layers(const IceParams& ice);
+
 // Fills `particles` (positions, radii, masses, flags) and `bonds` (end points, geometry,
 // stiffness) from the scene. Boundary flags follow params.boundary.
 IceCover build_ice_cover(const Params& params, Particles& particles, Bonds& bonds);

@@ -52,6 +52,8 @@ const std::vector<Key>& keys() {
       NUM("ice.thickness", ice.thickness, "m", positive(), "level ice thickness h_i (Table 2)"),
       NUM("ice.particle_diameter", ice.particle_diameter, "m", positive(),
           "sphere diameter requested; the lattice uses h / round(h / d) so whole layers fill h"),
+      NUM("ice.layers", ice.layers, "-", non_negative(),
+          "whole layers of h / layers spheres through the thickness; 0 = round(h / particle_diameter)"),
       NUM("ice.density", ice.density, "kg/m^3", positive(), "sea ice density (Table 2)"),
       NUM("ice.start_x", ice.start_x, "m", any(), "x of the cover's near edge"),
       NUM("ice.spacing_ratio", ice.spacing_ratio, "-", unit_open_closed(),
@@ -309,6 +311,9 @@ void validate(const Params& p) {
       throw SceneError("key '" + k.name + "' = " + format_number(v) + " is not physical: expected " +
                        r.text + " (" + k.unit + ")");
   }
+  if (p.ice.layers != std::floor(p.ice.layers) || p.ice.layers > 1e6)
+    throw SceneError("key 'ice.layers' = " + format_number(p.ice.layers) +
+                     " is not physical: expected a whole number of layers, 0 (from ice.particle_diameter) to 1e6");
   if (p.ice.particle_diameter > p.ice.length || p.ice.particle_diameter > p.ice.width)
     throw SceneError("key 'ice.particle_diameter' = " + format_number(p.ice.particle_diameter) +
                      " is larger than the ice cover (ice.length, ice.width)");

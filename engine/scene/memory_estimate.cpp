@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/state.h"
+#include "geometry/ice_cover.h"
 #include "model/hull_contact.h"
 #include "search/pair_list.h"
 
@@ -59,9 +60,7 @@ MemoryEstimate estimate_memory(const Params& p) {
   if (!(h > 0) || !(d > 0) || !std::isfinite(h) || !std::isfinite(d) || !(p.ice.length > 0) ||
       !(p.ice.width > 0) || !std::isfinite(p.ice.length) || !std::isfinite(p.ice.width))
     return e;
-  // Same arithmetic as build_ice_cover (std::lround of h / d, clamped to >= 1).
-  const double ratio = h / d;
-  e.layers = ratio >= 2147483647.0 ? INT_MAX : std::max(1, static_cast<int>(std::lround(ratio)));
+  e.layers = lattice_layers(p.ice);  // the same count build_ice_cover uses
   e.diameter = h / e.layers;
   e.nx = std::floor(p.ice.length / e.diameter + 1e-9);
   e.ny = std::floor(p.ice.width / e.diameter + 1e-9);
