@@ -48,6 +48,20 @@ void save_checkpoint(const std::string& out, const Simulation& sim, const RunRec
   write_checkpoint_file((fs::path(out) / "checkpoint.bin").string(), w.bytes());
 }
 
+// A write failed mid-run (a full disk, a folder gone): say what failed, where the run
+// stopped, and what is intact. Files under their final names are never half-written.
+int stopped_by_write_failure(const char* what, const std::string& out, double t, double checkpoint_t) {
+  std::fprintf(stderr, "\nicedem run: %s; the run stopped at t = %.4f s\n", what, t);
+  if (checkpoint_t >= 0)
+    std::fprintf(stderr,
+                 "icedem run: %s/checkpoint.bin (t = %.4f s) and the results written before are intact; "
+                 "free space and continue with: icedem run --resume %s\n",
+                 out.c_str(), checkpoint_t, out.c_str());
+  else
+    std::fprintf(stderr, "icedem run: no checkpoint was written (set run.checkpoint_interval to keep one)\n");
+  return kExitFailed;
+}
+
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
@@ -109,7 +123,7 @@ int cmd_run(int argc, char** argv) {
   std::unique_ptr<RunRecorder> rec;
   DriverState drv;
   try {
-    rec = std::make_unique<RunRecorder>(out, sim);
+    rec = std::make_unique<RunRecorder>(out, sim, !ckpt.empty());
     if (!ckpt.empty()) {
       ByteReader r(ckpt.data(), ckpt.size());
       Params as_saved = p;
@@ -166,6 +180,7 @@ int cmd_run(int argc, char** argv) {
   const double ck_every = p.run.checkpoint_interval;
   double next_ck = ck_every > 0 ? ck_every * (std::floor(sim.time() / ck_every + 1e-9) + 1) : INFINITY;
   const long long start_steps = sim.steps();
+  double checkpoint_t = ckpt.empty() ? -1 : sim.time();  // s, time of the newest intact checkpoint
   std::string status = "complete", why;
   int code = kExitOk;
   auto wall_now = [&] { return drv.wall_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -208,6 +223,7 @@ int cmd_run(int argc, char** argv) {
           DriverState snap = drv;  // the wall time so far goes into the checkpoint only
           snap.wall_before = wall_now();
           save_checkpoint(out, sim, *rec, snap);
+          checkpoint_t = sim.time();
           next_ck += ck_every;
         }
       }
@@ -237,6 +253,7 @@ int cmd_run(int argc, char** argv) {
       DriverState snap = drv;
       snap.wall_before = wall;
       save_checkpoint(out, sim, *rec, snap);
+      checkpoint_t = sim.time();
     }
     rec->finish(sim, code == kExitOk, status, wall, threads, fs::absolute(scene).string());
     std::fprintf(stderr, "icedem run: %s after %lld steps in %s; %d of %d bonds broken; results in %s\n", status.c_str(),
@@ -244,14 +261,11 @@ int cmd_run(int argc, char** argv) {
     if (code == kExitFailed)
       std::fprintf(stderr, "icedem run: checkpoint written; continue with: icedem run --resume %s\n", out.c_str());
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "\nicedem run: %s; the run stopped at t = %.4f s\n", e.what(), sim.time());
-    return kExitFailed;
+    return stopped_by_write_failure(e.what(), out, sim.time(), checkpoint_t);
   } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "\nicedem run: %s; the run stopped at t = %.4f s\n", e.what(), sim.time());
-    return kExitFailed;
+    return stopped_by_write_failure(e.what(), out, sim.time(), checkpoint_t);
   } catch (const VtkError& e) {
-    std::fprintf(stderr, "\nicedem run: %s; the run stopped at t = %.4f s\n", e.what(), sim.time());
-    return kExitFailed;
+    return stopped_by_write_failure(e.what(), out, sim.time(), checkpoint_t);
   }
   return code;
 }

@@ -27,8 +27,9 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
+    const int err = errno;
     std::remove(tmp.c_str());
-    throw OutputError(path + ": write failed (disk full?): " + std::strerror(errno));
+    throw OutputError(path + ": write failed: " + std::strerror(err));
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
@@ -57,7 +58,8 @@ analysis::RunStages plan_stages(const Simulation& sim) {
   return analysis::find_stages(t, [&](double time) { return sim.stem_travel(time); }, in);
 }
 
-RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim) : dir_(dir), stages_(plan_stages(sim)) {
+RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool resuming)
+    : dir_(dir), stages_(plan_stages(sim)) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw OutputError(dir + ": cannot create the output folder: " + ec.message());
@@ -66,9 +68,10 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim) : dir_(d
   if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0)
     throw OutputError(dir + ": another icedem run is writing to this folder");
   // Old results of an earlier run in this folder would mix with ours: remove them first.
-  for (const char* name : {"forces.csv", "breaks.csv", "energy.csv", "summary.json", "hull_loads.csv", "floes.csv",
-                           "report.html"})
-    fs::remove(fs::path(dir) / name, ec);
+  if (!resuming)
+    for (const char* name : {"forces.csv", "breaks.csv", "energy.csv", "summary.json", "hull_loads.csv", "floes.csv",
+                             "report.html"})
+      fs::remove(fs::path(dir) / name, ec);
   forces_ = std::fopen((fs::path(dir) / "forces.csv.part").c_str(), "wb");
   if (!forces_) throw OutputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
   energy_ = std::fopen((fs::path(dir) / "energy.csv.part").c_str(), "wb");
@@ -83,11 +86,15 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim) : dir_(d
 RunRecorder::~RunRecorder() {
   if (forces_) std::fclose(forces_);
   if (energy_) std::fclose(energy_);
+  if (!finished_) {
+    std::error_code ec;
+    for (const char* name : {"forces.csv.part", "energy.csv.part"}) fs::remove(fs::path(dir_) / name, ec);
+  }
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 void RunRecorder::check(FILE* f, const char* name) {
-  if (std::ferror(f)) throw OutputError(dir_ + "/" + name + ": write failed (disk full?)");
+  if (std::ferror(f)) throw OutputError(dir_ + "/" + name + ": write failed: " + std::strerror(errno));
 }
 
 void RunRecorder::add_row(const ForceRow& r, const Energy& e) {
@@ -204,7 +211,8 @@ void RunRecorder::write_floes(const Simulation& sim, nlohmann::json& j) {
 
 void RunRecorder::finish(const Simulation& sim, bool complete, const std::string& status, double wall,
                          int threads, const std::string& scene_path) {
-  if (std::fflush(forces_) != 0 || std::fflush(energy_) != 0) throw OutputError(dir_ + ": write failed (disk full?)");
+  if (std::fflush(forces_) != 0) throw OutputError(dir_ + "/forces.csv: write failed: " + std::strerror(errno));
+  if (std::fflush(energy_) != 0) throw OutputError(dir_ + "/energy.csv: write failed: " + std::strerror(errno));
   std::fclose(forces_);
   std::fclose(energy_);
   forces_ = energy_ = nullptr;
@@ -268,6 +276,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
     fs::rename(fs::path(dir_) / (std::string(name) + ".part"), fs::path(dir_) / name, ec);
     if (ec) throw OutputError(dir_ + "/" + name + ": cannot rename into place: " + ec.message());
   }
+  finished_ = true;
 }
 
 }  // namespace icedem

@@ -42,8 +42,12 @@ double sheet_modulus(const Params& p);
 
 class RunRecorder {
  public:
-  // Creates `dir` if needed. Throws OutputError when it cannot be written.
-  RunRecorder(const std::string& dir, const Simulation& sim);
+  // Creates `dir` if needed. Throws OutputError when it cannot be written. A fresh run
+  // removes an earlier run's results from `dir`; a resumed one (`resuming`) keeps them until
+  // finish() replaces them, so a resume that fails (a full disk) loses nothing.
+  RunRecorder(const std::string& dir, const Simulation& sim, bool resuming = false);
+  // A recorder destroyed before finish() (a failed write, a crash being unwound) removes its
+  // temporary forces.csv.part and energy.csv.part: the checkpoint holds their rows.
   ~RunRecorder();
   void add_row(const ForceRow& row, const Energy& e);
   // Pressure statistics on the hull are taken over the steady stage only: call at every
@@ -63,6 +67,7 @@ class RunRecorder {
   std::string dir_;
   FILE* forces_ = nullptr;
   FILE* energy_ = nullptr;
+  bool finished_ = false;
   int lock_fd_ = -1;  // flock on DIR/.icedem.lock for the life of the run
   std::vector<ForceRow> rows_;
   std::vector<Energy> energies_;

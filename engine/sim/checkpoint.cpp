@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -30,13 +31,15 @@ void write_checkpoint_file(const std::string& path, const std::vector<uint8_t>& 
   head.pod<uint64_t>(fnv1a(payload.data(), payload.size()));
   const std::string tmp = path + ".part";
   FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw CheckpointError(path + ": cannot write the checkpoint");
+  if (!f) throw CheckpointError(path + ": cannot write the checkpoint: " + std::strerror(errno));
   bool ok = std::fwrite(head.bytes().data(), 1, head.bytes().size(), f) == head.bytes().size();
   ok = ok && std::fwrite(payload.data(), 1, payload.size(), f) == payload.size();
   ok = (std::fclose(f) == 0) && ok;
   if (!ok) {
+    const int err = errno;
     std::remove(tmp.c_str());
-    throw CheckpointError(path + ": writing the checkpoint failed (disk full?)");
+    throw CheckpointError(path + ": writing the checkpoint failed: " + std::strerror(err) +
+                          " (the previous checkpoint, if any, is unchanged)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
