@@ -96,6 +96,24 @@ class InputCli : public ::testing::Test {
   }
 };
 
+// Line (1-based) of `section.key = ...` in a scene file written by scene(); 0 if absent.
+int line_of(const std::string& path, const std::string& dotted) {
+  const auto dot = dotted.find('.');
+  std::string section = "[", key = dotted.substr(dot + 1);  // appends: GCC 12 -Wrestrict misfires on "[" + s
+  section.append(dotted, 0, dot);
+  section += ']';
+  key += " =";
+  std::ifstream in(path);
+  std::string cur;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (!line.empty() && line[0] == '[') cur = line;
+    if (cur == section && line.rfind(key, 0) == 0) return n;
+  }
+  return 0;
+}
+
 #define EXPECT_BAD_INPUT(c)                                                       \
   do {                                                                            \
     EXPECT_EQ((c).code, 2) << "stderr: " << (c).err;                              \
@@ -197,6 +215,8 @@ TEST_F(InputCli, NonPhysicalValuesAreRefusedNamingTheKey) {
     EXPECT_BAD_INPUT(c);
     EXPECT_HAS(c.err, "'" + key + "'");
     EXPECT_HAS(c.err, "not physical");
+    // The message starts with the file and the line of the offending key.
+    EXPECT_HAS(c.err, path + ":" + std::to_string(line_of(path, key)) + ":");
   }
 }
 
@@ -206,6 +226,10 @@ TEST_F(InputCli, NonPhysicalSetIsRefused) {
     const Cli c = run("run", kData + "/input_base.toml", {s});
     SCOPED_TRACE(s);
     EXPECT_BAD_INPUT(c);
+    std::string where = kData;
+    where += "/input_base.toml: --set ";
+    where += s;
+    EXPECT_HAS(c.err, where + ": ");
     std::string key = "'";  // built by appends: GCC 12 -Wrestrict misfires on "'" + string
     key.append(s, 0, s.find('='));
     key += '\'';

@@ -268,7 +268,19 @@ Params load_scene(const std::string& path, const std::vector<std::string>& overr
   walk(p, doc, "", path);
   p.scene_dir = std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
   for (const auto& a : overrides) apply_override(p, a);
-  validate(p);
+  try {
+    validate(p);
+  } catch (const SceneError& e) {
+    // Say where the offending value came from: the last --set of that key, or its line in
+    // the file, or the file as a whole when the key kept its default.
+    std::string where = path + ": ";
+    if (!e.key.empty()) {
+      if (const toml::node* n = doc.at_path(e.key).node()) where = where_of(path, n->source());
+      for (const auto& a : overrides)
+        if (a.rfind(e.key + "=", 0) == 0) where = path + ": --set " + a + ": ";
+    }
+    throw SceneError(where + e.what(), e.key);
+  }
   return p;
 }
 
@@ -309,17 +321,20 @@ void validate(const Params& p) {
                     (r.hi_open ? v < r.hi : v <= r.hi);
     if (!ok)
       throw SceneError("key '" + k.name + "' = " + format_number(v) + " is not physical: expected " +
-                       r.text + " (" + k.unit + ")");
+                           r.text + " (" + k.unit + ")",
+                       k.name);
   }
   if (p.ice.layers != std::floor(p.ice.layers) || p.ice.layers > 1e6)
     throw SceneError("key 'ice.layers' = " + format_number(p.ice.layers) +
-                     " is not physical: expected a whole number of layers, 0 (from ice.particle_diameter) to 1e6");
+                         " is not physical: expected a whole number of layers, 0 (from ice.particle_diameter) to 1e6",
+                     "ice.layers");
   if (p.ice.particle_diameter > p.ice.length || p.ice.particle_diameter > p.ice.width)
     throw SceneError("key 'ice.particle_diameter' = " + format_number(p.ice.particle_diameter) +
-                     " is larger than the ice cover (ice.length, ice.width)");
+                         " is larger than the ice cover (ice.length, ice.width)",
+                     "ice.particle_diameter");
   if (p.run.output_interval > p.run.duration)
-    throw SceneError("key 'run.output_interval' is longer than run.duration");
-  if (p.ship.enabled && p.ship.hull.empty()) throw SceneError("key 'ship.hull' is empty");
+    throw SceneError("key 'run.output_interval' is longer than run.duration", "run.output_interval");
+  if (p.ship.enabled && p.ship.hull.empty()) throw SceneError("key 'ship.hull' is empty", "ship.hull");
 }
 
 std::string hull_path(const Params& p) {
