@@ -472,6 +472,53 @@ TEST(VtkWriter, RealSimulationSeriesWithHull) {
   fs::remove_all(d);
 }
 
+// End to end: `icedem run --vtk-every T` writes one step at t = 0, one at every T after it
+// and one at the end, with the run's particle, intact-bond and triangle counts.
+TEST(VtkWriter, RunWithVtkEveryWritesASeriesParaViewCanOpen) {
+  const fs::path d = fresh_dir("run");
+  const std::string cmd = std::string(ICEDEM_BINARY) + " run " + ICEDEM_SOURCE_DIR +
+                          "/tests/scenes/tiny-ship.toml --threads 1 --quiet --vtk-every 0.2 --out " + d.string() +
+                          " > " + (d.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d.string() + ".log");
+  const std::string summary = slurp(d / "summary.json");
+  auto field = [&](const std::string& key) {
+    const auto at = summary.find("\"" + key + "\": ");
+    if (at == std::string::npos) throw std::runtime_error("summary.json lacks " + key);
+    return std::stoll(summary.substr(at + key.size() + 4));
+  };
+  const long long particles = field("particles"), bonds = field("bonds"), broken = field("bonds_broken");
+  const double dt = std::stod(summary.substr(summary.find("\"dt\": ") + 6));
+  const fs::path v = d / "vtk";
+  const auto steps = check_pvd(v / "particles.pvd");
+  // tiny-ship runs 0.8 s: t = 0, 0.2, 0.4, 0.6 (each at the first step on or after it) and 0.8.
+  ASSERT_EQ(steps.size(), 5u);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_GE(steps[k].first, 0.2 * static_cast<double>(k) - 1e-9);
+    EXPECT_LE(steps[k].first, 0.2 * static_cast<double>(k) + dt * 1.001);
+  }
+  EXPECT_EQ(check_pvd(v / "bonds.pvd").size(), steps.size());
+  EXPECT_EQ(check_pvd(v / "hull.pvd").size(), steps.size());
+  long long lines_before = bonds;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const Piece pp = check_vtp(v / steps[k].second);
+    EXPECT_EQ(pp.points, particles);
+    EXPECT_EQ(pp.verts, particles);
+    char name[32];
+    std::snprintf(name, sizeof name, "bonds_%06zu.vtp", k);
+    const Piece bp = check_vtp(v / name);
+    EXPECT_LE(bp.lines, lines_before) << "broken bonds never come back";
+    lines_before = bp.lines;
+    std::snprintf(name, sizeof name, "hull_%06zu.vtp", k);
+    const Piece hp = check_vtp(v / name);
+    EXPECT_GT(hp.polys, 0);
+    EXPECT_EQ(hp.points, 3 * hp.polys);
+  }
+  EXPECT_EQ(lines_before, bonds - broken) << "the last step shows the bonds intact at the end";
+  EXPECT_GT(broken, 0) << "tiny-ship breaks bonds, so the series shows fracture";
+  fs::remove_all(d);
+  fs::remove(d.string() + ".log");
+}
+
 TEST(VtkWriter, UnwritableFolderIsAnErrorNamingIt) {
   const fs::path d = fresh_dir("blocked");
   fs::create_directories(d);
