@@ -70,6 +70,7 @@ struct ShipParams {
   double turn_radius = 0.0;           // m, 0 = straight; > 0 turns to port, < 0 to starboard
   double start_gap = 1.0;             // m, open water between stem and ice edge at t = 0
   double y_offset = 0.0;              // m, lateral position of the track centre line
+  double heave_speed = 0.0;           // m/s, vertical speed of the hull, + up (an indenter)
 };
 
 struct RunParams {

@@ -19,15 +19,15 @@ namespace icedem {
 
 ShipPose Simulation::Impl::pose(double time) const {
   ShipPose s;
-  const double v = p.ship.speed, R = p.ship.turn_radius;
+  const double v = p.ship.speed, R = p.ship.turn_radius, vz = p.ship.heave_speed;
   if (R == 0) {
-    s.position = origin0 + Vec3{v * time, 0, 0};
-    s.velocity = {v, 0, 0};
+    s.position = origin0 + Vec3{v * time, 0, vz * time};
+    s.velocity = {v, 0, vz};
   } else {
     const double th = v * time / R;  // signed: R > 0 turns to port
-    s.position = origin0 + Vec3{R * std::sin(th), R * (1 - std::cos(th)), 0};
+    s.position = origin0 + Vec3{R * std::sin(th), R * (1 - std::cos(th)), vz * time};
     s.heading = th;
-    s.velocity = {v * std::cos(th), v * std::sin(th), 0};
+    s.velocity = {v * std::cos(th), v * std::sin(th), vz};
     s.yaw_rate = v / R;
   }
   return s;
@@ -63,11 +63,19 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   if (m.use_hull) {
     m.hull = make_hull_geometry(*hull_mesh, std::max(2.0 * m.cover.diameter, 0.5));
     const WaterlineExtent w = waterline_extent(*hull_mesh, m.p.ship.draft);
-    if (!w.found)
+    if (w.found) {
+      m.stem_x = w.x_max;
+      m.bow_len = w.x_max - w.x_full_beam;
+    } else if (m.p.ship.speed == 0) {
+      // A hull that does not sail (an indenter held above or below the water line): its
+      // most forward point stands in for the stem, and there is no bow.
+      m.stem_x = -INFINITY;
+      for (const Vec3& q : hull_mesh->vertices) m.stem_x = std::max(m.stem_x, q.x);
+      m.bow_len = 0;
+    } else {
       throw std::runtime_error("ship.draft = " + std::to_string(m.p.ship.draft) +
                                " m: the hull does not cross the water line at this draft");
-    m.stem_x = w.x_max;
-    m.bow_len = w.x_max - w.x_full_beam;
+    }
     m.origin0 = {m.p.ice.start_x - m.p.ship.start_gap - m.stem_x, m.p.ship.y_offset,
                  m.p.water.level - m.p.ship.draft};
     // A ship that starts inside the ice has cut its channel already: spheres inside the
