@@ -3,6 +3,7 @@
 // bonds broken so far and the resistance plotted up to that moment; --mp4 joins them.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/run_setup.h"
 #include "output/run_recorder.h"
+#include "render/image.h"
 #include "render/offscreen.h"
 #include "render/overlay.h"
 
@@ -158,7 +160,9 @@ int cmd_render(int argc, char** argv) {
   cap.view = view_name;
   cap.bonds_total = sim.bonds_total();
   render::PlotSpec& plot = cap.force_plot;
-  plot.title = "ice resistance";
+  // A hull that only heaves (the bending demo's indenter) is loaded vertically: plot fz.
+  const bool vertical = setup->params.ship.speed == 0 && setup->params.ship.heave_speed != 0;
+  plot.title = vertical ? "vertical ice load on the indenter (fz)" : "ice resistance";
   plot.x_label = "t (s)";
   plot.y_label = "kN";
   plot.x_min = 0;
@@ -166,10 +170,10 @@ int cmd_render(int argc, char** argv) {
   plot.y_include_zero = true;
   plot.font_scale = 0.85f;
   plot.series.resize(1);
-  plot.series[0].name = "resistance";
+  plot.series[0].name = vertical ? "fz" : "resistance";
   plot.series[0].running_mean = std::max(0.5, 10 * bin);
-  {
-    // Stage times (seed Fig. 6) as vertical markers; a scene without stages has none.
+  if (setup->params.ship.enabled && setup->params.ship.speed > 0) {
+    // Stage times (seed Fig. 6) as vertical markers; a hull that does not sail has none.
     try {
       const analysis::RunStages st = plan_stages(sim);
       if (st.contact) plot.markers.push_back({st.contact_time_s, "stem in ice", 0});
@@ -186,11 +190,18 @@ int cmd_render(int argc, char** argv) {
   int code = kExitOk;
   std::string why;
   const bool progress = !args.has("quiet") && isatty(STDERR_FILENO);
+  // Where the wall time goes: stepping the physics, drawing (GL work up to the read-back of
+  // the pixels) and encoding and writing the PNG files.
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  double physics_s = 0, drawing_s = 0, png_s = 0;
+  std::vector<uint8_t> rgba;
   for (int f = 0; f < nframes; ++f) {
     const double t_frame = double(f) / fps;
+    const auto t_physics = Clock::now();
     while (sim.time() < t_frame - 1e-9) {
       sim.step();
-      acc += sim.hull_load().resistance;
+      acc += vertical ? sim.hull_load().force_ship.z : sim.hull_load().resistance;
       ++acc_n;
       if (sim.time() >= bin_end - 1e-12) {
         plot.series[0].x.push_back(sim.time());
@@ -198,6 +209,8 @@ int cmd_render(int argc, char** argv) {
         acc = 0, acc_n = 0, bin_end += bin;
       }
     }
+    physics_s += seconds_since(t_physics);
+    const auto t_draw = Clock::now();
     const bool bad = sim.diverged(&why);
     const StateView v = sim.view();
     if (f == 0) {
@@ -215,9 +228,14 @@ int cmd_render(int argc, char** argv) {
     canvas->begin();
     const render::FrameInfo info = canvas->draw_scene(v, cam, opt);
     render::draw_frame_overlay(canvas->overlay(), w, h, cap, info, opt.field);
+    canvas->end(&rgba);
+    drawing_s += seconds_since(t_draw);
+    const auto t_png = Clock::now();
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", f);
-    if (!canvas->end_png((fs::path(out) / name).string(), &err)) {
+    const bool written = render::write_png((fs::path(out) / name).string(), w, h, rgba, &err);
+    png_s += seconds_since(t_png);
+    if (!written) {
       std::fprintf(stderr, "\nicedem render: %s\n", err.c_str());
       return kExitFailed;
     }
@@ -235,6 +253,12 @@ int cmd_render(int argc, char** argv) {
   if (code == kExitOk)
     std::fprintf(stderr, "icedem render: %d frames in %s (%d of %d bonds broken)\n", nframes, out.c_str(),
                  sim.bonds_broken(), sim.bonds_total());
+  const double total_s = std::max(physics_s + drawing_s + png_s, 1e-12);
+  std::fprintf(stderr,
+               "icedem render: wall time %.2f s: physics %.2f s (%.0f%%), drawing %.2f s (%.0f%%, %.0f ms per frame), "
+               "PNG encoding and writing %.2f s (%.0f%%)\n",
+               total_s, physics_s, 100 * physics_s / total_s, drawing_s, 100 * drawing_s / total_s,
+               1e3 * drawing_s / std::max(nframes, 1), png_s, 100 * png_s / total_s);
 
   if (args.has("mp4")) {
     const std::string ffmpeg = find_on_path("ffmpeg");

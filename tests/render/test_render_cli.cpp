@@ -87,5 +87,32 @@ TEST(RenderCommand, WritesFramesOfTheRequestedSizeWithoutADisplay) {
   fs::remove_all(dir);
 }
 
+// The run reports where its wall time went: physics, drawing, PNG writing, as a partition
+// of the total (the three parts add up to it, and their shares to 100 %).
+TEST(RenderCommand, ReportsTheShareOfWallTimeSpentOnPhysicsDrawingAndPng) {
+  const std::string dir = tmp_dir("shares");
+  std::string out;
+  ASSERT_EQ(run("env -u DISPLAY " + kBin + " render " + kScene + " --out " + dir +
+                    " --size 160x100 --fps 20 --until 0.1 --view top --quiet",
+                &out),
+            0)
+      << out;
+  const auto at = out.find("wall time ");
+  ASSERT_NE(at, std::string::npos) << out;
+  double total = 0, phys = 0, phys_pc = 0, draw = 0, draw_pc = 0, per_frame = 0, png = 0, png_pc = 0;
+  ASSERT_EQ(std::sscanf(out.c_str() + at,
+                        "wall time %lf s: physics %lf s (%lf%%), drawing %lf s (%lf%%, %lf ms per frame), "
+                        "PNG encoding and writing %lf s (%lf%%)",
+                        &total, &phys, &phys_pc, &draw, &draw_pc, &per_frame, &png, &png_pc),
+            8)
+      << out;
+  EXPECT_NEAR(phys + draw + png, total, 0.015) << "printed to 0.01 s";
+  EXPECT_NEAR(phys_pc + draw_pc + png_pc, 100, 1.5) << "each share rounded to 1 %";
+  EXPECT_GT(phys, 0);
+  EXPECT_GT(draw, 0);
+  EXPECT_NEAR(per_frame, 1e3 * draw / 3, 0.5 * per_frame + 1) << "three frames: t = 0, 0.05, 0.1 s";
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace icedem::render
