@@ -96,6 +96,9 @@ TEST(SweepCommand, TwoTinyCasesSideBySideWriteBothRows) {
   const std::string log = test::slurp(d / "log.txt");
   EXPECT_NE(log.find("Lindqvist"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(out / "README.md"));
+  // Two points make no fit worth the name: the README says why there is none.
+  EXPECT_NE(test::slurp(out / "README.md").find("No straight-line fit: it needs"), std::string::npos);
+  EXPECT_NE(rows[0].find("mean_resistance_stderr_N"), std::string::npos);
   if (plots_available()) {
     EXPECT_TRUE(fs::exists(out / "sweep.png")) << log;
   } else {

@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "analysis/statistics.h"
 #include "cli/args.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
@@ -42,6 +44,22 @@ void check_keys(const std::vector<VaryAxis>& axes, const std::string& cmd) {
     for (size_t j = 0; j < i; ++j)
       if (axes[j].key == axes[i].key) throw ArgError(cmd + ": --vary " + axes[i].key + " is given twice");
   }
+}
+
+// Resistance samples of a case's forces.csv inside its steady window [t0, t1] (N).
+std::vector<double> steady_resistance(const std::string& case_dir, double t0, double t1) {
+  std::vector<double> out;
+  if (!std::isfinite(t0) || !std::isfinite(t1)) return out;
+  std::ifstream in(fs::path(case_dir) / "forces.csv");
+  std::string line;
+  if (!std::getline(in, line)) return out;
+  // Columns t,fx,fy,fz,resistance,... (RunRecorder's header).
+  while (std::getline(in, line)) {
+    double t = 0, fx = 0, fy = 0, fz = 0, r = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &t, &fx, &fy, &fz, &r) != 5) continue;
+    if (t >= t0 && t <= t1) out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace
@@ -144,8 +162,14 @@ int cmd_sweep(int argc, char** argv) {
   for (const auto& a : axes) csv << "," << csv_field(a.key);
   csv << ",status,exit_code,mean_resistance_N,max_resistance_N,std_resistance_N,bonds_broken,wall_seconds,"
          "lindqvist_N,riska_N,dem_over_lindqvist,dem_over_riska,particles,layers,particle_diameter_m,steady_t0_s,"
-         "steady_t1_s,dir\n";
+         "steady_t1_s,dir,mean_resistance_stderr_N\n";
   int failed = 0;
+  // Uncertainty of each steady mean: batch means over five parts of the steady stage.
+  std::vector<double> mean_se(cases.size(), kNaN);
+  for (size_t k = 0; k < cases.size(); ++k)
+    if (res[k].summary.present && res[k].summary.complete)
+      mean_se[k] = analysis::batch_mean_stderr(
+          steady_resistance(cases[k].dir, res[k].summary.steady_t0, res[k].summary.steady_t1), 5);
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseOutcome& o = res[k];
     const CaseSummary& s = o.summary;
@@ -160,7 +184,8 @@ int cmd_sweep(int argc, char** argv) {
         << fmt(refs[k].riska_N, 9) << "," << fmt(mean / refs[k].lindqvist_N, 6) << ","
         << fmt(mean / refs[k].riska_N, 6) << "," << fmt(s.particles, 12) << "," << fmt(s.layers, 3) << ","
         << fmt(s.particle_diameter, 9) << "," << fmt(s.steady_t0, 6) << ","
-        << fmt(s.steady_t1, 6) << "," << csv_field(fs::path(cases[k].dir).filename().string()) << "\n";
+        << fmt(s.steady_t1, 6) << "," << csv_field(fs::path(cases[k].dir).filename().string()) << ","
+        << fmt(mean_se[k], 9) << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
@@ -172,7 +197,8 @@ int cmd_sweep(int argc, char** argv) {
   // The table on stdout.
   std::printf("\n%-8s", "case");
   for (const auto& a : axes) std::printf(" %14s", a.key.c_str());
-  std::printf(" %11s %11s %13s %10s  %s\n", "mean (kN)", "max (kN)", "Lindqvist(kN)", "DEM/Lindq", "status");
+  std::printf(" %11s %9s %11s %13s %10s  %s\n", "mean (kN)", "+- (kN)", "max (kN)", "Lindqvist(kN)", "DEM/Lindq",
+              "status");
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseSummary& s = res[k].summary;
     const bool ok = s.present && s.complete;
@@ -181,7 +207,8 @@ int cmd_sweep(int argc, char** argv) {
     auto kn = [](double v) { return std::isfinite(v) ? fmt(v / 1e3, 4) : std::string("-"); };
     const double mean = ok ? s.mean_resistance : kNaN;
     const double ratio = mean / refs[k].lindqvist_N;
-    std::printf(" %11s %11s %13s %10s  %s\n", kn(mean).c_str(), kn(ok ? s.max_resistance : kNaN).c_str(),
+    std::printf(" %11s %9s %11s %13s %10s  %s\n", kn(mean).c_str(), kn(mean_se[k]).c_str(),
+                kn(ok ? s.max_resistance : kNaN).c_str(),
                 kn(refs[k].lindqvist_N).c_str(), std::isfinite(ratio) ? fmt(ratio, 3).c_str() : "-",
                 res[k].status.c_str());
   }
@@ -207,6 +234,7 @@ int cmd_sweep(int argc, char** argv) {
   const uint32_t dem_colors[] = {rgb(31, 119, 180), rgb(148, 103, 189), rgb(23, 190, 207), rgb(140, 86, 75),
                                  rgb(227, 119, 194), rgb(188, 189, 34)};
   size_t gi = 0;
+  std::vector<std::pair<std::string, analysis::LinearFit>> fits;  // per group of the other keys
   auto xval = [&](size_t k) {
     return numeric ? as_number(cases[k].values[0]) : static_cast<double>(std::find(ax.values.begin(), ax.values.end(), cases[k].values[0]) - ax.values.begin());
   };
@@ -230,6 +258,22 @@ int cmd_sweep(int argc, char** argv) {
     }
     ch.curves.push_back(mean);
     ch.curves.push_back(max);
+    // A least-squares line through the means, when the key is a number and three or more
+    // cases completed (the paper's conclusion: resistance grows about linearly with h).
+    const analysis::LinearFit fit = analysis::linear_fit(mean.x, mean.y);
+    if (numeric && fit.valid && fit.n >= 3) {
+      Curve line;
+      line.name = "fit " + fmt(fit.intercept, 4) + " + " + fmt(fit.slope, 4) + " * " + ax.key + " kN (R^2 = " +
+                  fmt(fit.r2, 3) + ")" + suffix;
+      line.color = rgb(90, 90, 90);
+      line.thickness = 1.0f;
+      double lo = INFINITY, hi = -INFINITY;
+      for (double x : mean.x) lo = std::min(lo, x), hi = std::max(hi, x);
+      line.x = {lo, hi};
+      line.y = {fit.intercept + fit.slope * lo, fit.intercept + fit.slope * hi};
+      ch.curves.push_back(line);
+      fits.push_back({g, fit});
+    }
     ++gi;
   }
   // Reference curves for the first group: dense in the key when it is numeric.
@@ -301,6 +345,19 @@ int cmd_sweep(int argc, char** argv) {
         "  a sweep over ice.thickness also changes these);\n"
         "- `lindqvist_N`, `riska_N`: the reference resistances for the case's own parameters, and\n"
         "  `dem_over_lindqvist`, `dem_over_riska`: DEM mean over them.\n\n";
+  md << "## Trend\n\n";
+  if (fits.empty()) {
+    md << "No straight-line fit: it needs a numeric first key and three or more complete cases.\n\n";
+  } else {
+    md << "Least-squares line through the DEM means against `" << ax.key << "` (kN; `+-` of the slope is its\n"
+          "standard error from the scatter about the line):\n\n| other keys | intercept (kN) | slope (kN per "
+       << (unit.empty() || unit == "-" ? "unit" : unit) << ") | +- | R^2 | cases |\n|---|---|---|---|---|---|\n";
+    for (const auto& [g, f] : fits)
+      md << "| " << (g.empty() ? "-" : g) << " | " << fmt(f.intercept, 4) << " | " << fmt(f.slope, 4) << " | "
+         << fmt(f.slope_stderr, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " |\n";
+    md << "\nEach mean's own uncertainty is `mean_resistance_stderr_N` in sweep.csv: batch means over five\n"
+          "equal parts of the steady stage (valid when a part is longer than the time to break one piece).\n\n";
+  }
   md << "## What the reference curves assume\n\n"
         "- Hull dimensions from the hull mesh, cut at the water line z = ship.draft (the frame of\n"
         "  `icedem hull`: origin at the keel): waterline length L = x_max - x_min, beam B = 2 max|y|,\n"
@@ -325,6 +382,10 @@ int cmd_sweep(int argc, char** argv) {
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem sweep: %s\n", e.what());
   }
+  for (const auto& [g, f] : fits)
+    std::printf("\nfit%s: mean resistance = %.4g + %.4g x %s kN (slope +- %.3g, R^2 = %.3f, %d cases)\n",
+                g.empty() ? "" : (" (" + g + ")").c_str(), f.intercept, f.slope, ax.key.c_str(), f.slope_stderr, f.r2,
+                f.n);
   std::printf("\nicedem sweep: %s%s and README.md in %s; %d of %zu case(s) failed\n", "sweep.csv",
               have_png ? ", sweep.png" : "", out.c_str(), failed, cases.size());
   return failed ? kExitFailed : kExitOk;
