@@ -47,10 +47,14 @@ TEST(ReportCommand, RunFolderGivesOneSelfContainedPage) {
   EXPECT_NE(html.find("mean_resistance"), std::string::npos);
   // 5 s is past the 0.3 s run: listed as missing, not dropped.
   EXPECT_NE(html.find("snapshot at t = 5 s: past the end of the run"), std::string::npos);
+  EXPECT_NE(html.find("mean ice load along the water line"), std::string::npos) << "drawn, or missing with a reason";
   if (plots_available()) {
     EXPECT_TRUE(fs::exists(run / "report-forces.png"));
     EXPECT_TRUE(fs::exists(run / "report-snapshot-0.1s.png"));
     EXPECT_TRUE(fs::exists(run / "report-snapshot-0.2s.png"));
+    // The hull coloured by its mean load, and the load along the water line (issue 4).
+    EXPECT_TRUE(fs::exists(run / "report-hull-map.png")) << html;
+    EXPECT_NE(html.find("hull coloured by the mean ice pressure"), std::string::npos);
   } else {
     EXPECT_NE(html.find("without the front end"), std::string::npos);
   }

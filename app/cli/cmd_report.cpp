@@ -24,6 +24,7 @@
 #include "cli/commands.h"
 #include "cli/plots.h"
 #include "output/run_recorder.h"
+#include "scene/scene.h"
 
 namespace icedem::cli {
 namespace {
@@ -329,62 +330,128 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
     }
   }
 
-  // Hull load map.
+  // Hull load map: the mean pressure on every triangle, as a picture of the hull, as load per
+  // metre along the water line from the stem aft, and as pressure against position.
   pg.body << "<h2>Hull load map</h2>\n";
-  if (fs::exists(dir / "hull_loads.png")) {
-    embed_existing(pg, dir / "hull_loads.png", "hull load map");
+  Csv hl;
+  if (!read_csv(dir / "hull_loads.csv", &hl)) {
+    pg.miss("hull load map", "no hull_loads.csv in the folder (a run without a hull, or one that did not finish)");
   } else {
-    Csv hl;
-    if (!read_csv(dir / "hull_loads.csv", &hl)) {
-      pg.miss("hull load map", "neither hull_loads.png nor hull_loads.csv is in the folder");
+    const int cx = hl.col("cx"), cy = hl.col("cy"), cz = hl.col("cz"), ca = hl.col("area"), cm = hl.col("mean_pressure"),
+              cp = hl.col("peak_pressure");
+    if (cx < 0 || cy < 0 || cz < 0 || ca < 0 || cm < 0 || cp < 0) {
+      pg.miss("hull load map", "hull_loads.csv lacks some of the columns cx, cy, cz, area, mean_pressure, peak_pressure");
     } else {
-      pg.miss("hull load map image", "no hull_loads.png; below, a profile drawn from hull_loads.csv instead");
-      const int cx = hl.col("cx"), cz = hl.col("cz"), cm = hl.col("mean_pressure"), cp = hl.col("peak_pressure");
-      if (cx < 0 || cm < 0 || cp < 0) {
-        pg.miss("hull load profile", "hull_loads.csv lacks the columns cx, mean_pressure, peak_pressure");
+      struct Tri {
+        double x, y, z, area, mean, peak;
+        std::string id;
+      };
+      std::vector<Tri> all;
+      for (const auto& r : hl.rows) {
+        if (r.size() <= size_t(std::max({cx, cy, cz, ca, cm, cp}))) continue;
+        all.push_back({as_number(r[size_t(cx)]), as_number(r[size_t(cy)]), as_number(r[size_t(cz)]),
+                       as_number(r[size_t(ca)]), as_number(r[size_t(cm)]), as_number(r[size_t(cp)]), r[0]});
+      }
+      // The picture.
+      if (fs::exists(dir / "hull_loads.png")) {
+        embed_existing(pg, dir / "hull_loads.png", "hull load map");
+      } else if (!fs::exists(dir / "scene.toml")) {
+        pg.miss("hull load picture", "no scene.toml in the folder to find the hull mesh");
       } else {
-        struct T {
-          double x, z, mean, peak;
-          std::string id;
-        };
-        std::vector<T> tris;
-        for (const auto& r : hl.rows) {
-          if (r.size() <= size_t(std::max({cx, cm, cp}))) continue;
-          T t{as_number(r[size_t(cx)]), cz >= 0 ? as_number(r[size_t(cz)]) : kNaN, as_number(r[size_t(cm)]),
-              as_number(r[size_t(cp)]), r[0]};
-          if (t.peak > 0 || t.mean > 0) tris.push_back(t);
+        std::vector<double> mean(all.size());
+        for (size_t k = 0; k < all.size(); ++k) mean[k] = all[k].mean;
+        const fs::path png = dir / "report-hull-map.png";
+        std::string err;
+        if (render_hull_load_map((dir / "scene.toml").string(), mean, "mean ice pressure over the steady stage",
+                                 png.string(), 1400, 560, &err))
+          embed_existing(pg, png, "hull coloured by the mean ice pressure over the steady stage");
+        else
+          pg.miss("hull load picture", err);
+      }
+      // Load along the water line, stem to midships, port and starboard.
+      Params sp;
+      bool have_scene = false;
+      try {
+        sp = load_scene((dir / "scene.toml").string());
+        have_scene = true;
+      } catch (const std::exception& e) {
+        pg.miss("load along the water line", std::string("cannot read scene.toml for the draft: ") + e.what());
+      }
+      if (have_scene) {
+        const double draft = sp.ship.draft, h_ice = sp.ice.thickness;
+        double stem = -INFINITY;
+        for (const Tri& t : all)
+          if (std::abs(t.z - draft) <= h_ice) stem = std::max(stem, t.x);
+        const double bin = std::max(0.5, std::round(std::max(stem, 1.0) / 40.0 * 2) / 2);  // m
+        const int nb = std::isfinite(stem) && stem > 0 ? int(std::ceil(stem / bin)) : 0;
+        std::vector<double> port(size_t(std::max(nb, 0)), 0.0), stbd(port.size(), 0.0);
+        for (const Tri& t : all) {
+          if (t.z < draft - 2 * h_ice || t.z > draft + h_ice || !(t.mean > 0)) continue;
+          const int b = int((stem - t.x) / bin);
+          if (b < 0 || b >= nb) continue;
+          (t.y >= 0 ? port : stbd)[size_t(b)] += t.mean * t.area;
         }
-        std::sort(tris.begin(), tris.end(), [](const T& a, const T& b) { return a.x < b.x; });
         Chart ch;
-        ch.title = "Ice pressure on the hull triangles over the steady stage, against position along the hull";
-        ch.x_label = "triangle centroid x, ship frame (m; bow to the right)";
-        ch.y_label = "pressure (kPa)";
+        ch.title = "Mean ice load along the water line, stem to midships (steady stage)";
+        ch.x_label = "distance aft of the stem along x (m)";
+        ch.y_label = "normal load per metre (kN/m)";
         ch.y_include_zero = true;
-        Curve peak, mean;
-        peak.name = "peak pressure";
-        mean.name = "mean pressure";
-        peak.color = rgb(214, 39, 40);
-        mean.color = rgb(31, 119, 180);
-        peak.points = mean.points = true;
-        peak.line = mean.line = false;
-        for (const auto& t : tris) {
-          peak.x.push_back(t.x), peak.y.push_back(t.peak / 1e3);
-          mean.x.push_back(t.x), mean.y.push_back(t.mean / 1e3);
+        Curve cpo, cst;
+        cpo.name = "port";
+        cst.name = "starboard";
+        cpo.color = rgb(214, 39, 40);
+        cst.color = rgb(44, 160, 44);
+        cpo.points = cst.points = true;
+        for (int b = 0; b < nb; ++b) {
+          const double xm = (b + 0.5) * bin;
+          cpo.x.push_back(xm), cst.x.push_back(xm);
+          cpo.y.push_back(port[size_t(b)] / bin / 1e3), cst.y.push_back(stbd[size_t(b)] / bin / 1e3);
         }
-        if (tris.empty()) {
-          pg.miss("hull load profile", "no triangle carried ice pressure over the steady stage");
+        if (nb == 0) {
+          pg.miss("load along the water line", "no triangle crosses the water line band of the hull");
         } else {
-          ch.curves = {peak, mean};
-          chart_section(pg, ch, dir / "report-hull-loads.png", "hull load profile from hull_loads.csv", 1200, 520);
-          std::sort(tris.begin(), tris.end(), [](const T& a, const T& b) { return a.peak > b.peak; });
-          pg.body << "<p>" << tris.size() << " triangles carried ice pressure. The ten with the highest peak:</p>"
-                  << "<table><tr><th>triangle</th><th>x (m)</th><th>z (m)</th><th>mean (kPa)</th><th>peak (kPa)</th></tr>\n";
-          for (size_t i = 0; i < tris.size() && i < 10; ++i)
-            pg.body << "<tr><td>" << esc(tris[i].id) << "</td><td>" << fmt(tris[i].x, 4) << "</td><td>"
-                    << fmt(tris[i].z, 4) << "</td><td>" << fmt(tris[i].mean / 1e3, 4) << "</td><td>"
-                    << fmt(tris[i].peak / 1e3, 4) << "</td></tr>\n";
-          pg.body << "</table>\n";
+          ch.curves = {cpo, cst};
+          chart_section(pg, ch, dir / "report-waterline-load.png", "mean ice load along the water line", 1200, 480);
+          pg.body << "<p>Triangles with centroids from 2 h below to h above the water line (z = " << fmt(draft, 4)
+                  << " m over the keel, h = " << fmt(h_ice, 3) << " m), their mean pressure times area summed in "
+                  << fmt(bin, 3) << " m bins from the stem (x = " << fmt(stem, 4)
+                  << " m) to midships (x = 0), over the bin length.</p>\n";
         }
+      }
+      // Pressure against position, and the most loaded triangles.
+      std::vector<Tri> tris;
+      for (const Tri& t : all)
+        if (t.peak > 0 || t.mean > 0) tris.push_back(t);
+      std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.x < b.x; });
+      Chart ch;
+      ch.title = "Ice pressure on the hull triangles over the steady stage, against position along the hull";
+      ch.x_label = "triangle centroid x, ship frame (m; bow to the right)";
+      ch.y_label = "pressure (kPa)";
+      ch.y_include_zero = true;
+      Curve peak, mean;
+      peak.name = "peak pressure";
+      mean.name = "mean pressure";
+      peak.color = rgb(214, 39, 40);
+      mean.color = rgb(31, 119, 180);
+      peak.points = mean.points = true;
+      peak.line = mean.line = false;
+      for (const auto& t : tris) {
+        peak.x.push_back(t.x), peak.y.push_back(t.peak / 1e3);
+        mean.x.push_back(t.x), mean.y.push_back(t.mean / 1e3);
+      }
+      if (tris.empty()) {
+        pg.miss("hull load profile", "no triangle carried ice pressure over the steady stage");
+      } else {
+        ch.curves = {peak, mean};
+        chart_section(pg, ch, dir / "report-hull-loads.png", "hull load profile from hull_loads.csv", 1200, 520);
+        std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.peak > b.peak; });
+        pg.body << "<p>" << tris.size() << " triangles carried ice pressure. The ten with the highest peak:</p>"
+                << "<table><tr><th>triangle</th><th>x (m)</th><th>z (m)</th><th>mean (kPa)</th><th>peak (kPa)</th></tr>\n";
+        for (size_t i = 0; i < tris.size() && i < 10; ++i)
+          pg.body << "<tr><td>" << esc(tris[i].id) << "</td><td>" << fmt(tris[i].x, 4) << "</td><td>"
+                  << fmt(tris[i].z, 4) << "</td><td>" << fmt(tris[i].mean / 1e3, 4) << "</td><td>"
+                  << fmt(tris[i].peak / 1e3, 4) << "</td></tr>\n";
+        pg.body << "</table>\n";
       }
     }
   }

@@ -51,4 +51,12 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
                       const std::vector<std::string>& paths, int w, int h, const std::string& view,
                       std::vector<bool>* ok, std::string* error);
 
+// Draws the hull of scene file `scene` alone (no ice, no water), its triangles coloured by
+// `pressure_pa` (one value per triangle of the mesh, e.g. the mean pressure of
+// hull_loads.csv), as a w x h PNG of two halves: the bow from port (left) and from
+// starboard (right). False and *error in a headless build or when the mesh cannot be read
+// or does not have pressure_pa.size() triangles.
+bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
+                          const std::string& path, int w, int h, std::string* error);
+
 }  // namespace icedem::cli

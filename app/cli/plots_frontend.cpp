@@ -6,6 +6,9 @@
 #include <memory>
 
 #include "cli/plots.h"
+#include "geometry/mesh.h"
+#include "render/image.h"
+#include "scene/scene.h"
 #include "cli/run_setup.h"
 #include "render/camera.h"
 #include "render/offscreen.h"
@@ -109,6 +112,82 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
   }
   if (!problems.empty()) *error = problems.substr(0, problems.size() - 2);
   return true;
+}
+
+bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
+                          const std::string& path, int w, int h, std::string* error) {
+  TriMesh mesh;
+  Params p;
+  try {
+    p = load_scene(scene);
+    mesh = load_mesh(hull_path(p));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  if (static_cast<size_t>(mesh.size()) != pressure_pa.size()) {
+    *error = hull_path(p) + " has " + std::to_string(mesh.size()) + " triangles but the loads are for " +
+             std::to_string(pressure_pa.size());
+    return false;
+  }
+  // The hull at rest: keel at water.level - draft, heading +x, so the ship frame's water line
+  // is the picture's.
+  const Vec3 origin{0, 0, p.water.level - p.ship.draft};
+  std::vector<Vec3> corners(3 * static_cast<size_t>(mesh.size()));
+  for (int t = 0; t < mesh.size(); ++t)
+    for (int c = 0; c < 3; ++c) corners[3 * static_cast<size_t>(t) + c] = mesh.vertices[mesh.tris[t][c]] + origin;
+  StateView v;
+  v.n_triangles = mesh.size();
+  v.hull_vertices = corners.data();
+  v.triangle_pressure = pressure_pa.data();
+  v.ship_position = origin;
+  v.has_water = false;  // no depth fade: the whole wetted bow in its true colours
+  v.water_level = p.water.level;
+  // The colour scale tops out at the 90th percentile of the loaded triangles, so the many
+  // moderately loaded ones show; the few above it take the top colour.
+  std::vector<double> loaded;
+  double pmax = 0;
+  for (double q : pressure_pa)
+    if (q > 0) loaded.push_back(q), pmax = std::max(pmax, q);
+  double scale = pmax;
+  if (loaded.size() >= 10) {
+    std::nth_element(loaded.begin(), loaded.begin() + std::ptrdiff_t(0.9 * double(loaded.size())), loaded.end());
+    scale = loaded[size_t(0.9 * double(loaded.size()))];
+  }
+  render::RenderOptions opt;
+  opt.show_water = false;
+  opt.pressure_max = scale > 0 ? scale : 1;
+  char note[160];
+  std::snprintf(note, sizeof note, "colour top: 90th percentile of loaded triangles, %.3g kPa (largest %.3g kPa)",
+                scale / 1e3, pmax / 1e3);
+  const int half = std::max(w / 2, 64);
+  auto canvas = render::OffscreenCanvas::create(half, h, error);
+  if (!canvas) return false;
+  // Looking at the bow from abeam and a little ahead, just above the water line, where the
+  // ice presses: the target is the middle of the bow at the water line.
+  const WaterlineExtent wl = waterline_extent(mesh, p.ship.draft);
+  const double x_stem = wl.found ? wl.x_max : mesh.vertices.empty() ? 0.0 : mesh.vertices[0].x;
+  const double bow = wl.found ? std::max(wl.x_max - wl.x_full_beam, 1.0) : 1.0;
+  render::Camera cam;
+  cam.target = Vec3{x_stem - 0.5 * bow, 0, p.water.level - 0.15 * std::max(p.ship.draft, 0.0)};
+  cam.pitch = 0.12;
+  cam.fov_y = 0.7;
+  cam.distance = 1.5 * bow + 2 * (wl.found ? wl.half_beam : 1.0);
+  const double yaw_port = 1.2;  // rad from +x: ahead of the beam on the port side
+  std::vector<uint8_t> both(4 * static_cast<size_t>(2 * half) * static_cast<size_t>(h)), rgba;
+  for (int side = 0; side < 2; ++side) {
+    // The bow view stands abreast of the bow on the port side; mirror it for starboard.
+    cam.yaw = side == 0 ? yaw_port : -yaw_port;
+    canvas->begin();
+    canvas->draw_scene(v, cam, opt);
+    render::draw_hull_map_overlay(canvas->overlay(), half, h, side == 0 ? title : note,
+                                  side == 0 ? "bow from port" : "bow from starboard", side == 1 ? scale : 0);
+    canvas->end(&rgba);
+    for (int y = 0; y < h; ++y)
+      std::copy_n(rgba.begin() + 4 * static_cast<std::ptrdiff_t>(y) * half, 4 * half,
+                  both.begin() + 4 * (static_cast<std::ptrdiff_t>(y) * 2 * half + static_cast<std::ptrdiff_t>(side) * half));
+  }
+  return render::write_png(path, 2 * half, h, both, error);
 }
 
 }  // namespace icedem::cli

@@ -25,4 +25,10 @@ bool render_snapshots(const std::string&, const std::vector<double>& times, cons
   return false;
 }
 
+bool render_hull_load_map(const std::string&, const std::vector<double>&, const std::string&, const std::string&,
+                          int, int, std::string* error) {
+  *error = kReason;
+  return false;
+}
+
 }  // namespace icedem::cli

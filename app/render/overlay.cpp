@@ -90,6 +90,19 @@ void draw_frame_overlay(ImDrawList* dl, int w, int h, const FrameCaption& cap,
   }
 }
 
+void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title, const std::string& subtitle,
+                           double pressure_max_pa) {
+  const float fs = ImGui::GetFontSize();
+  const float bw = std::max(ImGui::CalcTextSize(title.c_str()).x, ImGui::CalcTextSize(subtitle.c_str()).x);
+  dl->AddRectFilled(ImVec2(8, 8), ImVec2(20 + bw, 16 + 2.4f * fs), IM_COL32(255, 255, 255, 200), 4);
+  dl->AddText(ImVec2(14, 11), IM_COL32(15, 15, 20, 255), title.c_str());
+  dl->AddText(ImVec2(14, 12 + 1.2f * fs), IM_COL32(15, 15, 20, 255), subtitle.c_str());
+  const float bar_h = std::min(0.45f * float(h), 260.0f);
+  if (pressure_max_pa > 0)
+    draw_colorbar(dl, float(w) - 6.5f * fs - 16, 16 + 1.4f * fs, 0.9f * fs, bar_h, Colormap::kInferno, 0.0,
+                  pressure_max_pa / 1e3, "mean kPa");
+}
+
 std::vector<std::string> help_lines() {
   return {
       "Spheres: ice particles, coloured by the chosen field (colour bar on the right).",

@@ -33,6 +33,11 @@ struct FrameCaption {
 void draw_frame_overlay(ImDrawList* dl, int w, int h, const FrameCaption& cap,
                         const FrameInfo& info, ColorField field);
 
+// A hull-only picture (the load map of `icedem report`): a title box top-left and the hull
+// pressure colour bar (0 .. pressure_max, shown in kPa) on the right.
+void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title, const std::string& subtitle,
+                           double pressure_max_pa);
+
 // The colour legend for teaching (what each colour means), as wrapped ImGui text lines.
 std::vector<std::string> help_lines();
 
