@@ -69,4 +69,16 @@ TEST(RunDiskFull, ACheckpointThatCannotBeWrittenStopsTheRunAndLeavesNoCheckpoint
   fs::remove_all(d);
 }
 
+TEST(RunDiskFull, AnOutputFolderThatCannotBeMadeIsRefusedNamingIt) {
+  // A folder below a regular file can never be created (this holds for root too, unlike a
+  // read-only folder).
+  const auto d = temp_dir("unwritable");
+  { std::ofstream(d / "file") << "x"; }
+  const std::string out = (d / "file" / "run").string();
+  EXPECT_EQ(icedem("run " + kScene + " --threads 1 --out " + out, (d / "log").string()), 2);
+  const std::string log = slurp(d / "log");
+  EXPECT_NE(log.find(out + ": cannot create the output folder"), std::string::npos) << log;
+  fs::remove_all(d);
+}
+
 }  // namespace icedem::test

@@ -331,6 +331,7 @@ int cmd_sweep(int argc, char** argv) {
   md << "Command: `icedem sweep " << ro.scene;
   for (const auto& v : args.all("vary")) md << " --vary " << v;
   for (const auto& s : ro.common_sets) md << " --set " << s;
+  if (ro.jobs > 1) md << " --jobs " << ro.jobs;
   md << " --out " << out << "`\n\n";
   md << cases.size() << " case(s), " << cases.size() - static_cast<size_t>(failed) << " complete, " << failed
      << " not. Each case folder `case-NNN` holds the output of its `icedem run` and its log `run.log`;\n"
