@@ -10,6 +10,14 @@
 
 namespace icedem::test {
 
+// True when the suite runs under the sanitizers (scripts/test-sanitize.sh sets
+// ICEDEM_TEST_SHORT=1): the longest run-based tests then simulate less time. Their assertions
+// stay the same; the normal build runs them at full length.
+inline bool short_runs() {
+  const char* e = std::getenv("ICEDEM_TEST_SHORT");
+  return e && e[0] == '1';
+}
+
 inline std::string source(const std::string& rel) { return std::string(ICEDEM_SOURCE_DIR) + "/" + rel; }
 
 // Runs `icedem ARGS` with output to a log; returns the exit code.

@@ -12,7 +12,8 @@
 // The full scene (4 s) takes 1-2 min on one core; for CI it runs with run.duration = 2 (the
 // ship is in the ice from t ~ 0.2 s, so 1.8 s of breaking). The two-step check runs
 // run.dt = 0.3 and 0.6 of the stated limit with run.duration = 1 (0.8 s in the ice), the two
-// runs in parallel on one thread each.
+// runs in parallel on one thread each. Under the sanitizers (short_runs()) they run 0.8 s and
+// 0.5 s: the hull has then done ~28 kJ and ~15 kJ of work, still far above the floors below.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,14 +72,16 @@ std::string exact(double x) {
 TEST(EnergyBudget, QuickSceneClosesWithinOnePercentAtTheAutomaticStep) {
   const auto d = temp_dir("energy-quick");
   const std::string scene = source("assets/scenes/quick.toml");
-  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=2 --out " + (d / "auto").string(),
+  const std::string duration = short_runs() ? "0.8" : "2";
+  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + duration + " --out " + (d / "auto").string(),
                    (d / "auto.log").string()),
             0)
       << slurp(d / "auto.log");
   const Budget b = budget(d / "auto");
   const auto sum = nlohmann::json::parse(slurp(d / "auto" / "summary.json"));
-  std::printf("[energy] quick.toml to 2 s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of E_in %.4g J (%.3g %%)\n",
-              sum["dt"].get<double>(), sum["steps"].get<long long>(), sum["bonds_broken"].get<int>(), b.drift, b.e_in,
+  std::printf("[energy] quick.toml to %s s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of E_in %.4g J (%.3g %%)\n",
+              duration.c_str(), sum["dt"].get<double>(), sum["steps"].get<long long>(), sum["bonds_broken"].get<int>(),
+              b.drift, b.e_in,
               100 * b.drift / b.e_in);
   EXPECT_TRUE(b.finite);
   EXPECT_GT(b.hull_work, 1000.0) << "the hull must have worked on the ice";
@@ -98,7 +101,8 @@ TEST(EnergyBudget, QuickSceneClosesAtTwoExplicitSteps) {
   std::vector<std::thread> runs;
   for (int k = 0; k < 2; ++k)
     runs.emplace_back([&, k] {
-      rc[k] = icedem("run " + scene + " --threads 1 --quiet --set run.duration=1 --set run.dt=" + exact(f[k] * limit) +
+      rc[k] = icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + (short_runs() ? "0.5" : "1") +
+                         " --set run.dt=" + exact(f[k] * limit) +
                          " --out " + (d / ("dt" + std::to_string(k))).string(),
                      (d / ("dt" + std::to_string(k) + ".log")).string());
     });
@@ -107,8 +111,8 @@ TEST(EnergyBudget, QuickSceneClosesAtTwoExplicitSteps) {
   for (int k = 0; k < 2; ++k) {
     ASSERT_EQ(rc[k], 0) << slurp(d / ("dt" + std::to_string(k) + ".log"));
     b[k] = budget(d / ("dt" + std::to_string(k)));
-    std::printf("[energy] quick.toml to 1 s at dt = %.1f x limit: drift %.4g J of E_in %.4g J (%.3g %%)\n", f[k],
-                b[k].drift, b[k].e_in, 100 * b[k].drift / b[k].e_in);
+    std::printf("[energy] quick.toml to %s s at dt = %.1f x limit: drift %.4g J of E_in %.4g J (%.3g %%)\n",
+                short_runs() ? "0.5" : "1", f[k], b[k].drift, b[k].e_in, 100 * b[k].drift / b[k].e_in);
     EXPECT_TRUE(b[k].finite);
     EXPECT_GT(b[k].hull_work, 500.0);
     EXPECT_LE(std::abs(b[k].drift), 0.01 * b[k].e_in) << "at dt = " << f[k] << " x limit";
