@@ -75,6 +75,7 @@ TEST(StudyCommand, ThreeTinyCasesInDtWriteTheTableAndAVerdict) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].rfind("case,run.dt,h_used,status,wall_seconds,", 0), 0u) << rows[0];
   EXPECT_NE(rows[0].find("changes_vs_finest"), std::string::npos);
+  EXPECT_NE(rows[0].find("mean_resistance_stderr_N"), std::string::npos) << "each case's sampling noise";
   EXPECT_NE(rows[1].find("(finest case)"), std::string::npos) << rows[1];
   // Refining the step changes nothing else.
   EXPECT_NE(rows[2].find("nothing else"), std::string::npos) << rows[2];

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/hull_waterline.h"
+#include "analysis/statistics.h"
 #include "analysis/lindqvist.h"
 #include "analysis/riska.h"
 #include "cli/args.h"
@@ -167,6 +168,26 @@ void window(const json& w, double* t0, double* t1) {
 }
 
 }  // namespace
+
+// Resistance samples of a case's forces.csv inside its steady window [t0, t1] (N).
+static std::vector<double> steady_resistance(const std::string& case_dir, double t0, double t1) {
+  std::vector<double> out;
+  if (!std::isfinite(t0) || !std::isfinite(t1)) return out;
+  std::ifstream in(fs::path(case_dir) / "forces.csv");
+  std::string line;
+  if (!std::getline(in, line)) return out;
+  // Columns t,fx,fy,fz,resistance,... (RunRecorder's header).
+  while (std::getline(in, line)) {
+    double t = 0, fx = 0, fy = 0, fz = 0, r = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &t, &fx, &fy, &fz, &r) != 5) continue;
+    if (t >= t0 && t <= t1) out.push_back(r);
+  }
+  return out;
+}
+
+double steady_mean_stderr(const std::string& case_dir, const CaseSummary& s) {
+  return analysis::batch_mean_stderr(steady_resistance(case_dir, s.steady_t0, s.steady_t1), 5);
+}
 
 CaseSummary read_summary(const std::string& path) {
   CaseSummary s;

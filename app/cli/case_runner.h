@@ -61,6 +61,11 @@ struct CaseSummary {
 };
 CaseSummary read_summary(const std::string& path);
 
+// Batch-means standard error (N) of the steady-stage mean resistance of the run in
+// `case_dir`, from its forces.csv rows inside [s.steady_t0, s.steady_t1] (five batches; see
+// analysis::batch_mean_stderr). NaN when there is no steady stage or too few rows.
+double steady_mean_stderr(const std::string& case_dir, const CaseSummary& s);
+
 struct RunnerOptions {
   std::string exe;                  // the icedem binary (self_exe())
   std::string scene;                // scene file

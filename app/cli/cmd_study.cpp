@@ -176,6 +176,12 @@ int cmd_study(int argc, char** argv) {
   xcsv << "study,quantity,h1,h2,h3,f1,f2,f3,order_p,extrapolated,finest_error_vs_extrapolated,note\n";
   std::vector<std::string> verdicts;
 
+  // Sampling noise of each case's steady mean resistance (batch means over five parts of the
+  // steady stage): a difference between cases below about twice this is not resolved.
+  std::vector<double> mean_se(cases.size(), kNaN);
+  for (size_t k = 0; k < cases.size(); ++k)
+    if (res[k].summary.present && res[k].summary.complete) mean_se[k] = steady_mean_stderr(cases[k].dir, res[k].summary);
+
   for (auto& [glabel, ks] : groups) {
     std::vector<size_t> order = ks;
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return h_of(a) < h_of(b); });
@@ -257,6 +263,15 @@ int cmd_study(int argc, char** argv) {
       xcsv << fmt(R.p, 6) << "," << fmt(R.extrapolated, 9) << "," << fmt(fe, 6) << "," << csv_field(R.note) << "\n";
     }
 
+    // How much of the mean resistance's error is sampling noise.
+    if (std::isfinite(mean_se[fine]) && std::isfinite(F.mean_resistance) && F.mean_resistance != 0)
+      md << "\n**Noise floor:** the finest case's steady mean resistance has a batch-means error of "
+         << fmt(mean_se[fine] / 1e3, 3) << " kN (" << pct(mean_se[fine] / std::abs(F.mean_resistance))
+         << " of it; five batches over its steady stage). Mean-resistance errors below about twice that, "
+         << pct(2 * mean_se[fine] / std::abs(F.mean_resistance))
+         << ", are sampling noise of a chaotic fracture sequence, not refinement error; the `+-` column "
+            "below gives each case's own.\n";
+
     // Verdict: the cheapest case whose largest error (over the quantities it has) is under the bound.
     std::string compared, skipped;
     for (int q = 0; q < kNq; ++q) {
@@ -321,7 +336,7 @@ int cmd_study(int argc, char** argv) {
   for (const auto& q : kQuantities)
     csv << "," << q.name << (q.unit[0] ? std::string("_") + q.unit : "") << "," << q.name << "_err_vs_finest," << q.name
         << "_err_vs_extrapolated";
-  csv << ",max_err_vs_finest,finest_case,changes_vs_finest,dir\n";
+  csv << ",max_err_vs_finest,finest_case,changes_vs_finest,dir,mean_resistance_stderr_N\n";
   int failed = 0;
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseSummary& s = res[k].summary;
@@ -336,12 +351,12 @@ int cmd_study(int argc, char** argv) {
           << fmt(err_x[k][q], 6);
     csv << "," << fmt(max_err[k], 6) << ","
         << (finest_of[k] == SIZE_MAX ? std::string() : std::to_string(finest_of[k])) << "," << csv_field(changes[k])
-        << "," << csv_field(fs::path(cases[k].dir).filename().string()) << "\n";
+        << "," << csv_field(fs::path(cases[k].dir).filename().string()) << "," << fmt(mean_se[k], 9) << "\n";
   }
 
   // Per-case table in study.md and on stdout.
-  md << "## Cases\n\n| case | " << key << " | h used | status | wall (s) | mean R (kN) | err | peak R (kN) | err | bonds broken | err | breaking length (m) | err | what else changed |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "## Cases\n\n| case | " << key << " | h used | status | wall (s) | mean R (kN) | +- (kN) | err | peak R (kN) | err | bonds broken | err | breaking length (m) | err | what else changed |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::printf("\n%-8s %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", "case", key.c_str(), "h used", "wall(s)",
               "mean(kN)", "err", "peak(kN)", "err", "bonds", "err", "brk(m)", "err", "status");
   for (size_t k = 0; k < cases.size(); ++k) {
@@ -351,7 +366,7 @@ int cmd_study(int argc, char** argv) {
     auto pl = [&](double v, int d) { return good && std::isfinite(v) ? fmt(v, d) : std::string("-"); };
     md << "| case-" << (k < 10 ? "00" : k < 100 ? "0" : "") << k << " | " << cases[k].values[0] << " | " << fmt(h_of(k), 4)
        << " | " << res[k].status << " | " << pl(s.wall_seconds, 4) << " | " << kn(s.mean_resistance) << " | "
-       << pct(err[k][0]) << " | " << kn(s.max_resistance) << " | " << pct(err[k][1]) << " | " << pl(s.bonds_broken, 8)
+       << kn(mean_se[k]) << " | " << pct(err[k][0]) << " | " << kn(s.max_resistance) << " | " << pct(err[k][1]) << " | " << pl(s.bonds_broken, 8)
        << " | " << pct(err[k][2]) << " | " << pl(s.breaking_length, 4) << " | " << pct(err[k][3]) << " | " << changes[k]
        << " |\n";
     std::printf("case-%03zu %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", k, cases[k].values[0].c_str(),

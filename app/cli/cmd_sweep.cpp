@@ -46,22 +46,6 @@ void check_keys(const std::vector<VaryAxis>& axes, const std::string& cmd) {
   }
 }
 
-// Resistance samples of a case's forces.csv inside its steady window [t0, t1] (N).
-std::vector<double> steady_resistance(const std::string& case_dir, double t0, double t1) {
-  std::vector<double> out;
-  if (!std::isfinite(t0) || !std::isfinite(t1)) return out;
-  std::ifstream in(fs::path(case_dir) / "forces.csv");
-  std::string line;
-  if (!std::getline(in, line)) return out;
-  // Columns t,fx,fy,fz,resistance,... (RunRecorder's header).
-  while (std::getline(in, line)) {
-    double t = 0, fx = 0, fy = 0, fz = 0, r = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &t, &fx, &fy, &fz, &r) != 5) continue;
-    if (t >= t0 && t <= t1) out.push_back(r);
-  }
-  return out;
-}
-
 }  // namespace
 
 int cmd_sweep(int argc, char** argv) {
@@ -168,8 +152,7 @@ int cmd_sweep(int argc, char** argv) {
   std::vector<double> mean_se(cases.size(), kNaN);
   for (size_t k = 0; k < cases.size(); ++k)
     if (res[k].summary.present && res[k].summary.complete)
-      mean_se[k] = analysis::batch_mean_stderr(
-          steady_resistance(cases[k].dir, res[k].summary.steady_t0, res[k].summary.steady_t1), 5);
+      mean_se[k] = steady_mean_stderr(cases[k].dir, res[k].summary);
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseOutcome& o = res[k];
     const CaseSummary& s = o.summary;
