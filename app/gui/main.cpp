@@ -19,6 +19,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "context/context.h"
+#include "gui/script.h"
 #include "gui/sim_runner.h"
 #include "render/gl.h"
 #include "render/image.h"
@@ -137,11 +138,15 @@ int main(int argc, char** argv) {
   args.option("threads", "N", "0", "OpenMP threads for the simulation (0 = all cores but one)");
   args.option("select", "N", "-1", "start with particle N picked (its panel open)");
   args.flag("show-help", "start with the colour legend open");
+  args.option("script", "ACTIONS", "",
+              "scripted: run these ';'-separated actions, one a frame, logging the state after each, then exit; "
+              "actions: " + gui::script_verbs());
   std::string scene_path, view_name;
   Params params;
   render::RenderOptions opt;
   int frames = 0, win_w = 1280, win_h = 720, threads = 0;
   double speed = 1;
+  std::vector<gui::ScriptAction> script;
   try {
     if (!args.parse(argc - 1, argv + 1)) return cli::kExitOk;
     scene_path = args.get("SCENE");
@@ -160,9 +165,13 @@ int main(int argc, char** argv) {
     if (threads < 0) throw cli::ArgError("icedem-gui: --threads must be >= 0");
     speed = args.number("speed");
     if (frames < 0) throw cli::ArgError("icedem-gui: --frames must be >= 0");
-    if (args.has("screenshot") && frames == 0)
-      throw cli::ArgError("icedem-gui: --screenshot needs --frames N");
+    if (args.has("script")) script = gui::parse_script(args.get("script"));
+    if (args.has("screenshot") && frames == 0 && script.empty())
+      throw cli::ArgError("icedem-gui: --screenshot needs --frames N or --script");
     params = load_scene(scene_path, args.all("set"));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "icedem-gui: %s\n", e.what());
+    return cli::kExitBadInput;
   } catch (const cli::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return cli::kExitBadInput;
@@ -170,8 +179,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "icedem-gui: %s\n", e.what());
     return cli::kExitBadInput;
   }
-  const bool scripted = frames > 0;
+  const bool scripted = frames > 0 || !script.empty();
   const std::string shot_path = args.get("screenshot");
+  size_t next_action = 0;
+  int wait_frames = 0;
 
   std::string err;
   auto window = context::Window::create("IceDEM - " + fs::path(scene_path).stem().string(), win_w, win_h, &err);
@@ -200,7 +211,7 @@ int main(int argc, char** argv) {
   gui::SimRunner runner(threads);
   runner.set_speed(speed);
   runner.load(params);
-  if (scripted) runner.play(true);
+  if (frames > 0 || !script.empty()) runner.play(true);
 
   gui::Snapshot snap;
   gui::History hist;
@@ -215,6 +226,38 @@ int main(int argc, char** argv) {
   int frame = 0, counted = 0;
   int field_index = int(opt.field), bond_mode = int(opt.bonds);
   float speed_f = float(speed);
+  bool script_failed = false;
+  // The controls, shared by the buttons, the keys and the script.
+  auto set_view = [&](const std::string& name, const StateView& view, int w, int h) {
+    view_name = name;
+    render::named_view(name, render::scene_bounds(view), double(w) / std::max(1, h), &cam);
+  };
+  auto rebuild = [&](const Params& p) {
+    try {
+      validate(p);
+      runner.load(p);
+      cam_set = false;
+      message.clear();
+      return true;
+    } catch (const std::exception& e) {
+      message = e.what();
+      return false;
+    }
+  };
+  auto open_scene = [&](const std::string& path) {
+    try {
+      const Params p = load_scene(path);
+      scene_path = path;
+      runner.load(p);
+      cam_set = false;
+      opt.selected = -1;
+      message.clear();
+      return true;
+    } catch (const std::exception& e) {
+      message = e.what();
+      return false;
+    }
+  };
 
   // The window draws at most ~30 frames per wall second: llvmpipe draws on the same CPU
   // cores the simulation thread needs.
@@ -275,10 +318,81 @@ int main(int argc, char** argv) {
       if (ImGui::IsKeyPressed(GLFW_KEY_R)) runner.reset();
       if (ImGui::IsKeyPressed(GLFW_KEY_H)) show_help = !show_help;
       for (int k = 0; k < 5; ++k)
-        if (ImGui::IsKeyPressed(GLFW_KEY_1 + k)) {
-          view_name = render::view_names()[size_t(k)];
-          render::named_view(view_name, render::scene_bounds(v), double(fb_w) / std::max(1, fb_h), &cam);
+        if (ImGui::IsKeyPressed(GLFW_KEY_1 + k)) set_view(render::view_names()[size_t(k)], v, fb_w, fb_h);
+    }
+
+    // Scripted actions: one a frame once the first snapshot is drawn; `wait N` idles N frames.
+    // Each logs the state seen when it is taken (the effects of the earlier ones included).
+    std::string shot_request;
+    bool script_done = false;
+    if (!script.empty() && have_snap && cam_set) {
+      if (wait_frames > 0) {
+        --wait_frames;
+      } else if (next_action < script.size()) {
+        const gui::ScriptAction& a = script[next_action++];
+        std::string failed;
+        if (a.verb == "play") {
+          runner.play(true);
+        } else if (a.verb == "pause") {
+          runner.play(false);
+        } else if (a.verb == "step") {
+          runner.step(std::atoi(a.arg.c_str()));
+        } else if (a.verb == "advance") {
+          runner.advance(std::atof(a.arg.c_str()));
+        } else if (a.verb == "reset") {
+          runner.reset();
+        } else if (a.verb == "speed") {
+          speed_f = float(std::atof(a.arg.c_str()));
+          runner.set_speed(speed_f);
+        } else if (a.verb == "view") {
+          if (render::is_view_name(a.arg))
+            set_view(a.arg, v, fb_w, fb_h);
+          else
+            failed = "unknown view; valid views: " + render::view_names_joined();
+        } else if (a.verb == "color") {
+          if (render::parse_field(a.arg, &opt.field))
+            field_index = int(opt.field);
+          else
+            failed = "unknown field; valid: damage, broken, speed, height, stress";
+        } else if (a.verb == "set") {
+          Params p = st.params;
+          try {
+            apply_override(p, a.arg);
+            if (!rebuild(p)) failed = message;
+          } catch (const std::exception& e) {
+            failed = e.what();
+          }
+        } else if (a.verb == "scene") {
+          const auto it = std::find_if(scenes.begin(), scenes.end(),
+                                       [&](const std::string& f) { return fs::path(f).filename() == a.arg; });
+          if (it == scenes.end())
+            failed = "no scene named " + a.arg + " in the scene list";
+          else if (!open_scene(*it))
+            failed = message;
+        } else if (a.verb == "pick") {
+          double x = 0, y = 0;
+          std::sscanf(a.arg.c_str(), "%lf %lf", &x, &y);
+          Vec3 o, dir;
+          render::pixel_ray(cam, x, y, fb_w, fb_h, &o, &dir);
+          opt.selected = render::pick_particle(v, o, dir);
+        } else if (a.verb == "help") {
+          show_help = !show_help;
+        } else if (a.verb == "screenshot") {
+          shot_request = a.arg;
+          want_shot = true;
+        } else if (a.verb == "wait") {
+          wait_frames = std::atoi(a.arg.c_str()) - 1;
         }
+        std::fprintf(stderr,
+                     "icedem-gui: script %zu '%s%s%s': t = %.6f s, steps %lld, %s, speed %.3g, particles %d, bonds "
+                     "broken %d, view %s, colour %s, selected %d, help %s, scene %s%s%s\n",
+                     next_action, a.verb.c_str(), a.arg.empty() ? "" : " ", a.arg.c_str(), st.time, st.steps,
+                     st.playing ? "playing" : "paused", double(speed_f), st.particles, st.bonds_broken,
+                     view_name.c_str(), render::field_name(opt.field), opt.selected, show_help ? "on" : "off",
+                     fs::path(scene_path).filename().c_str(), failed.empty() ? "" : "; FAILED: ", failed.c_str());
+        if (!failed.empty()) script_failed = true;
+      }
+      script_done = next_action >= script.size() && wait_frames == 0;
     }
 
     // Control panel.
@@ -306,10 +420,7 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < render::view_names().size(); ++k) {
         if (k) ImGui::SameLine();
         const std::string& n = render::view_names()[k];
-        if (ImGui::Button(n.c_str())) {
-          view_name = n;
-          render::named_view(n, render::scene_bounds(v), double(fb_w) / std::max(1, fb_h), &cam);
-        }
+        if (ImGui::Button(n.c_str())) set_view(n, v, fb_w, fb_h);
       }
       const char* fields[] = {"damage", "broken", "speed", "height", "stress"};
       if (ImGui::Combo("colour", &field_index, fields, 5)) opt.field = render::all_fields()[size_t(field_index)];
@@ -344,10 +455,7 @@ int main(int argc, char** argv) {
             if (std::abs(edits[k.key] - key_number(p, k.key)) > 1e-12 * std::max(1.0, std::abs(edits[k.key])))
               apply_override(p, buf);
           }
-          validate(p);
-          runner.load(p);
-          cam_set = false;
-          message.clear();
+          rebuild(p);
         } catch (const std::exception& e) {
           message = e.what();
         }
@@ -357,18 +465,7 @@ int main(int argc, char** argv) {
     }
     if (ImGui::CollapsingHeader("Scenes")) {
       for (const auto& s : scenes) {
-        if (ImGui::Selectable(fs::path(s).filename().c_str(), s == scene_path)) {
-          try {
-            const Params p = load_scene(s);
-            scene_path = s;
-            runner.load(p);
-            cam_set = false;
-            opt.selected = -1;
-            message.clear();
-          } catch (const std::exception& e) {
-            message = e.what();
-          }
-        }
+        if (ImGui::Selectable(fs::path(s).filename().c_str(), s == scene_path)) open_scene(s);
       }
     }
     if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
@@ -488,13 +585,14 @@ int main(int argc, char** argv) {
 
     ++frame;
     if (have_snap && counted++ == 0) t_first = Clock::now();
-    const bool last = scripted && counted >= frames;
+    const bool last = script.empty() ? scripted && counted >= frames : script_done;
     if (want_shot || (last && !shot_path.empty())) {
       std::vector<uint8_t> rgba;
       render::Renderer::read_pixels(fb_w, fb_h, &rgba);  // the back buffer, before the swap
       char name[96];
       std::snprintf(name, sizeof name, "icedem-%s-t%.2f.png", fs::path(scene_path).stem().c_str(), v.time);
-      const std::string path = last && !shot_path.empty() ? shot_path : std::string(name);
+      const std::string path =
+          !shot_request.empty() ? shot_request : last && !shot_path.empty() ? shot_path : std::string(name);
       if (render::write_png(path, fb_w, fb_h, rgba, &err))
         message = "saved " + path;
       else
@@ -505,9 +603,18 @@ int main(int argc, char** argv) {
                      counted, wall, 1e3 * wall / std::max(1, counted), st.time, message.c_str());
       }
       if (last && message.rfind("saved", 0) != 0) return cli::kExitFailed;
+      if (!shot_request.empty() && message.rfind("saved", 0) != 0) script_failed = true;
+      if (!shot_request.empty()) std::fprintf(stderr, "icedem-gui: %s\n", message.c_str());
     }
     window->swap();
     if (last) break;
+  }
+  if (script_failed) {
+    std::fprintf(stderr, "icedem-gui: a script action failed (see FAILED above)\n");
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return cli::kExitBadInput;
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

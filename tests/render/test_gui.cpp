@@ -1,7 +1,11 @@
-// The window under xvfb-run: opens, runs frames of a scene and writes a screenshot.
+// The window under xvfb-run: opens, runs frames of a scene and writes a screenshot; its
+// scripted mode drives every control (play, pause, step, reset, speed, views, colour,
+// parameter rebuild, scene picker, picking, help, screenshot) and logs the state after each.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
+#include <vector>
 
 #include "render/image.h"
 #include "render_test_util.h"
@@ -37,6 +41,77 @@ TEST(Gui, BadArgumentsExitWithCode2) {
   std::string out;
   EXPECT_EQ(test::run(gui.string() + " --view nowhere", &out), 2);
   EXPECT_NE(out.find("overview"), std::string::npos) << out;
+  // A script action that does not exist, or lacks its argument, is named before any window opens.
+  EXPECT_EQ(test::run(gui.string() + " --script 'pause; jump 3'", &out), 2);
+  EXPECT_NE(out.find("action 2 'jump 3': unknown action"), std::string::npos) << out;
+  EXPECT_EQ(test::run(gui.string() + " --script 'step'", &out), 2);
+  EXPECT_NE(out.find("expects N steps"), std::string::npos) << out;
+}
+
+namespace {
+// The log line of script action `n` (1-based): "icedem-gui: script n '...': t = ..., ...".
+std::string script_line(const std::string& log, int n) {
+  std::istringstream in(log);
+  const std::string head = "icedem-gui: script " + std::to_string(n) + " '";
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind(head, 0) == 0) return l;
+  return "";
+}
+long long steps_of(const std::string& line) {
+  const auto at = line.find("steps ");
+  return at == std::string::npos ? -1 : std::stoll(line.substr(at + 6));
+}
+}  // namespace
+
+// Each log line shows the state when its action is taken. A window-side effect (view, colour,
+// pick, help, speed) shows in the next line; an effect the simulation thread carries out
+// (pause, step, rebuild, reset, scene) shows in the line after the `wait` that follows it.
+TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
+  std::string out;
+  if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path gui = fs::path(ICEDEM_BINARY).parent_path() / "gui" / "icedem-gui";
+  if (!fs::exists(gui)) GTEST_SKIP() << gui << " is not built";
+  const fs::path shot = fs::temp_directory_path() / "icedem_gui_script.png";
+  fs::remove(shot);
+  const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
+  const std::vector<std::string> actions = {
+      "wait 3",      "pause",    "wait 30", "step 3",    "wait 30", "pick 240 160",
+      "color speed", "view bow", "help",    "speed 0.5", "set ice.particle_diameter=0.4",
+      "wait 60",     "play",     "wait 30", "pause",     "wait 10", "reset",
+      "wait 30",     "scene demo-small-ship.toml",
+      "wait 60",     "screenshot " + shot.string(),      "play"};
+  std::string script;
+  for (const auto& a : actions) script += a + "; ";
+  const int rc = test::run("xvfb-run -a -s '-screen 0 640x480x24' " + gui.string() + " " + scene +
+                               " --size 480x320 --view top --threads 1 --script '" + script + "'",
+                           &out);
+  ASSERT_EQ(rc, 0) << out;
+  std::vector<std::string> line(actions.size() + 1);
+  for (size_t k = 1; k <= actions.size(); ++k) {
+    line[k] = script_line(out, int(k));
+    ASSERT_FALSE(line[k].empty()) << "no log line for action " << k << "\n" << out;
+  }
+  EXPECT_NE(line[1].find("playing"), std::string::npos) << "a script starts the run playing";
+  EXPECT_NE(line[4].find("paused"), std::string::npos) << line[4];  // 'pause', 'wait 30'
+  EXPECT_EQ(steps_of(line[6]) - steps_of(line[4]), 3) << line[4] << "\n" << line[6];  // 'step 3', 'wait 30'
+  EXPECT_EQ(line[6].find("selected -1"), std::string::npos) << line[6];  // before the pick: none
+  EXPECT_EQ(line[7].find("selected -1"), std::string::npos) << "the top view's centre is ice: " << line[7];
+  EXPECT_NE(line[8].find("colour speed"), std::string::npos) << line[8];
+  EXPECT_NE(line[9].find("view bow"), std::string::npos) << line[9];
+  EXPECT_NE(line[10].find("help on"), std::string::npos) << line[10];
+  EXPECT_NE(line[11].find("speed 0.5"), std::string::npos) << line[11];
+  // The rebuild with 0.4 m spheres: one layer through the 0.4 m ice, 30 x 15 spheres less the
+  // one the hull touches at t = 0 (quick.toml's start gap is 0.3 m; `icedem scene check` agrees).
+  EXPECT_NE(line[13].find("particles 449,"), std::string::npos) << line[13];
+  EXPECT_GT(steps_of(line[15]), 0) << "played after the rebuild: " << line[15];
+  EXPECT_EQ(steps_of(line[19]), 0) << "reset (while paused) returns to t = 0: " << line[19];
+  EXPECT_NE(line[21].find("scene demo-small-ship.toml"), std::string::npos) << line[21];
+  EXPECT_EQ(line[21].find("particles 449,"), std::string::npos) << "the picked scene has its own cover";
+  test::Image im;
+  ASSERT_TRUE(read_png(shot.string(), &im.w, &im.h, &im.px)) << out;
+  EXPECT_EQ(im.w, 480);
+  EXPECT_EQ(im.h, 320);
+  fs::remove(shot);
 }
 
 }  // namespace
