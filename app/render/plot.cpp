@@ -336,13 +336,39 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
   dl->PopClipRect();
   dl->AddRect(ImVec2(px0, py0), ImVec2(px1, py1), c_axis);
 
-  // Legend, top right inside the plot area.
+  // Legend inside the plot area, in the corner that hides the fewest data points (the
+  // points and the midpoints of the lines between them); top right when it is a tie.
   if (spec.legend && !legend.empty()) {
     float lw = 0;
     for (const auto& e : legend) lw = std::max(lw, text_size(e.name).x);
     const float sw = 1.6f * fs, lh = 1.15f * fs;
-    const float bx1 = px1 - 6, bx0 = bx1 - (lw + sw + 14), by0 = py0 + 6;
-    const float by1 = by0 + lh * float(legend.size()) + 6;
+    const float w_box = lw + sw + 14, h_box = lh * float(legend.size()) + 6;
+    auto hidden = [&](float lx, float ly0) {
+      int n = 0;
+      auto in = [&](float x, float y) { return x >= lx && x <= lx + w_box && y >= ly0 && y <= ly0 + h_box; };
+      for (const PlotSeries& sr : spec.series) {
+        const size_t m = std::min(sr.x.size(), sr.y.size());
+        for (size_t i = 0; i < m; ++i) {
+          if (!ax.valid(sr.x[i]) || !ay.valid(sr.y[i])) continue;
+          const float x = ax.px(sr.x[i]), y = ay.px(sr.y[i]);
+          n += in(x, y);
+          if (i + 1 < m && ax.valid(sr.x[i + 1]) && ay.valid(sr.y[i + 1]))
+            n += in(0.5f * (x + ax.px(sr.x[i + 1])), 0.5f * (y + ay.px(sr.y[i + 1])));
+        }
+      }
+      return n;
+    };
+    const float corners[4][2] = {{px1 - 6 - w_box, py0 + 6},
+                                 {px0 + 6, py0 + 6},
+                                 {px1 - 6 - w_box, py1 - 6 - h_box},
+                                 {px0 + 6, py1 - 6 - h_box}};
+    int best = 0, best_n = hidden(corners[0][0], corners[0][1]);
+    for (int c = 1; c < 4; ++c) {
+      const int n = hidden(corners[c][0], corners[c][1]);
+      if (n < best_n) best = c, best_n = n;
+    }
+    const float bx0 = corners[best][0], bx1 = bx0 + w_box, by0 = corners[best][1];
+    const float by1 = by0 + h_box;
     dl->AddRectFilled(ImVec2(bx0, by0), ImVec2(bx1, by1),
                       spec.dark ? IM_COL32(20, 20, 25, 200) : IM_COL32(255, 255, 255, 215), 3);
     dl->AddRect(ImVec2(bx0, by0), ImVec2(bx1, by1), c_grid, 3);
