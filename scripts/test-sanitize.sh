@@ -9,8 +9,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DICEDEM_FRONTEND=OFF -DICEDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build-asan -j"$(nproc)"
+jobs=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)  # GNU nproc would honour those
+cmake --build build-asan -j"$jobs"
 cd build-asan
 export OMP_NUM_THREADS=1
 export ICEDEM_TEST_SHORT=1
-ctest --output-on-failure -j"$(nproc)"
+ctest --output-on-failure -j"$jobs"

@@ -4,8 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+jobs=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)  # GNU nproc would honour those
+cmake --build build -j"$jobs"
 cd build
 # Tests run side by side; each simulation takes one thread unless a test asks for more.
 export OMP_NUM_THREADS=1
-ctest --output-on-failure -j"$(nproc)"
+ctest --output-on-failure -j"$jobs"
