@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/floes.h"
+#include "analysis/waterline_load.h"
 #include "cli/args.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
@@ -379,18 +380,11 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       }
       if (have_scene) {
         const double draft = sp.ship.draft, h_ice = sp.ice.thickness;
-        double stem = -INFINITY;
-        for (const Tri& t : all)
-          if (std::abs(t.z - draft) <= h_ice) stem = std::max(stem, t.x);
-        const double bin = std::max(0.5, std::round(std::max(stem, 1.0) / 40.0 * 2) / 2);  // m
-        const int nb = std::isfinite(stem) && stem > 0 ? int(std::ceil(stem / bin)) : 0;
-        std::vector<double> port(size_t(std::max(nb, 0)), 0.0), stbd(port.size(), 0.0);
-        for (const Tri& t : all) {
-          if (t.z < draft - 2 * h_ice || t.z > draft + h_ice || !(t.mean > 0)) continue;
-          const int b = int((stem - t.x) / bin);
-          if (b < 0 || b >= nb) continue;
-          (t.y >= 0 ? port : stbd)[size_t(b)] += t.mean * t.area;
-        }
+        std::vector<analysis::HullTriangleLoad> loads;
+        double x_fore = 1.0;
+        for (const Tri& t : all) loads.push_back({t.x, t.y, t.z, t.area, t.mean}), x_fore = std::max(x_fore, t.x);
+        const double bin = std::max(0.5, std::round(x_fore / 40.0 * 2) / 2);  // m, about 40 bins to midships
+        const analysis::WaterlineLoad wl = analysis::waterline_load(loads, draft, h_ice, bin);
         Chart ch;
         ch.title = "Mean ice load along the water line, stem to midships (steady stage)";
         ch.x_label = "distance aft of the stem along x (m)";
@@ -402,19 +396,17 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         cpo.color = rgb(214, 39, 40);
         cst.color = rgb(44, 160, 44);
         cpo.points = cst.points = true;
-        for (int b = 0; b < nb; ++b) {
-          const double xm = (b + 0.5) * bin;
-          cpo.x.push_back(xm), cst.x.push_back(xm);
-          cpo.y.push_back(port[size_t(b)] / bin / 1e3), cst.y.push_back(stbd[size_t(b)] / bin / 1e3);
-        }
-        if (nb == 0) {
+        cpo.x = cst.x = wl.aft;
+        for (size_t b = 0; b < wl.aft.size(); ++b)
+          cpo.y.push_back(wl.port[b] / 1e3), cst.y.push_back(wl.starboard[b] / 1e3);
+        if (wl.aft.empty()) {
           pg.miss("load along the water line", "no triangle crosses the water line band of the hull");
         } else {
           ch.curves = {cpo, cst};
           chart_section(pg, ch, dir / "report-waterline-load.png", "mean ice load along the water line", 1200, 480);
           pg.body << "<p>Triangles with centroids from 2 h below to h above the water line (z = " << fmt(draft, 4)
                   << " m over the keel, h = " << fmt(h_ice, 3) << " m), their mean pressure times area summed in "
-                  << fmt(bin, 3) << " m bins from the stem (x = " << fmt(stem, 4)
+                  << fmt(wl.bin, 3) << " m bins from the stem (x = " << fmt(wl.stem_x, 4)
                   << " m) to midships (x = 0), over the bin length.</p>\n";
         }
       }

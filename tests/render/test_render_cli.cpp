@@ -110,7 +110,8 @@ TEST(RenderCommand, ReportsTheShareOfWallTimeSpentOnPhysicsDrawingAndPng) {
   EXPECT_NEAR(phys_pc + draw_pc + png_pc, 100, 1.5) << "each share rounded to 1 %";
   EXPECT_GT(phys, 0);
   EXPECT_GT(draw, 0);
-  EXPECT_NEAR(per_frame, 1e3 * draw / 3, 0.5 * per_frame + 1) << "three frames: t = 0, 0.05, 0.1 s";
+  // Three frames (t = 0, 0.05, 0.1 s); drawing is printed to 0.01 s and per frame to 1 ms.
+  EXPECT_NEAR(per_frame, 1e3 * draw / 3, 1e3 * 0.005 / 3 + 0.5) << "three frames: t = 0, 0.05, 0.1 s";
   fs::remove_all(dir);
 }
 
