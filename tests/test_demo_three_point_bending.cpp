@@ -47,7 +47,8 @@ TEST(DemoThreePointBending, FloatingBeamCracksUnderTheLoadFromTheBottomUp) {
   const std::string run = (d / "run").string();
   ASSERT_EQ(icedem("run " + source("assets/scenes/demo-three-point-bending.toml") +
                        " --threads 1 --quiet --out " + run +
-                       " --set ice.length=12 --set ice.width=0.3 --set ship.start_gap=-6.15 --set run.duration=0.7",
+                       " --set ice.length=12 --set ice.width=0.3 --set ship.start_gap=-6.15 --set "
+                       "run.duration=0.7",
                    (d / "log").string()),
             0)
       << slurp(d / "log");
@@ -66,7 +67,8 @@ TEST(DemoThreePointBending, FloatingBeamCracksUnderTheLoadFromTheBottomUp) {
   // It starts in the bottom layer (centres at z = -0.25 m below the water line for 900 kg/m^3
   // ice of 0.3 m in three layers) and reaches the top layer later.
   EXPECT_LT(breaks.front().z, -0.2);
-  const auto top = std::find_if(breaks.begin(), breaks.end(), [](const Break& b) { return b.z > -0.1; });
+  const auto top =
+      std::find_if(breaks.begin(), breaks.end(), [](const Break& b) { return b.z > -0.1; });
   ASSERT_NE(top, breaks.end()) << "the crack did not reach the top layer";
   EXPECT_GT(top->t, t0);
   EXPECT_LT(z_first, top->z);

@@ -13,10 +13,13 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kScene = source("tests/scenes/tiny-ship.toml");
 
-bool have_dev_full() { return fs::exists("/dev/full"); }
+bool have_dev_full() {
+  return fs::exists("/dev/full");
+}
 
 void expect_no_part_files(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
 }
 }  // namespace
 
@@ -34,7 +37,8 @@ TEST(RunDiskFull, AFullDiskDuringAResumeStopsItNamingTheFileAndKeepsEverythingWr
   fs::create_symlink("/dev/full", run / "energy.csv.part");
   EXPECT_EQ(icedem("run --threads 1 --resume " + run.string(), (d / "log").string()), 1);
   const std::string log = slurp(d / "log");
-  EXPECT_NE(log.find("energy.csv: write failed: No space left on device"), std::string::npos) << log;
+  EXPECT_NE(log.find("energy.csv: write failed: No space left on device"), std::string::npos)
+      << log;
   EXPECT_NE(log.find("the run stopped at t ="), std::string::npos) << log;
   EXPECT_NE(log.find("continue with: icedem run --resume"), std::string::npos) << log;
   // Nothing written before is lost or half-overwritten.
@@ -55,11 +59,13 @@ TEST(RunDiskFull, ACheckpointThatCannotBeWrittenStopsTheRunAndLeavesNoCheckpoint
   const fs::path run = d / "run";
   fs::create_directories(run);
   fs::create_symlink("/dev/full", run / "checkpoint.bin.part");
-  EXPECT_EQ(icedem("run " + kScene + " --threads 1 --set run.checkpoint_interval=0.2 --out " + run.string(),
+  EXPECT_EQ(icedem("run " + kScene + " --threads 1 --set run.checkpoint_interval=0.2 --out " +
+                       run.string(),
                    (d / "log").string()),
             1);
   const std::string log = slurp(d / "log");
-  EXPECT_NE(log.find("checkpoint.bin: writing the checkpoint failed: No space left on device"), std::string::npos)
+  EXPECT_NE(log.find("checkpoint.bin: writing the checkpoint failed: No space left on device"),
+            std::string::npos)
       << log;
   EXPECT_NE(log.find("the run stopped at t = 0.2"), std::string::npos) << log;
   EXPECT_NE(log.find("no checkpoint was written"), std::string::npos) << log;

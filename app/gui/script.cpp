@@ -19,10 +19,20 @@ struct Verb {
   const char* arg;  // "" = none; otherwise what it takes
 };
 const Verb kVerbs[] = {
-    {"play", ""},         {"pause", ""},          {"step", "N steps"},      {"advance", "S seconds"},
-    {"reset", ""},        {"speed", "S sim s per wall s"}, {"view", "NAME"}, {"color", "FIELD"},
-    {"set", "KEY=VALUE (rebuilds)"}, {"scene", "FILE name in the scene list"}, {"pick", "X Y pixels"},
-    {"help", ""},         {"screenshot", "FILE.png"}, {"wait", "N frames"},
+    {"play", ""},
+    {"pause", ""},
+    {"step", "N steps"},
+    {"advance", "S seconds"},
+    {"reset", ""},
+    {"speed", "S sim s per wall s"},
+    {"view", "NAME"},
+    {"color", "FIELD"},
+    {"set", "KEY=VALUE (rebuilds)"},
+    {"scene", "FILE name in the scene list"},
+    {"pick", "X Y pixels"},
+    {"help", ""},
+    {"screenshot", "FILE.png"},
+    {"wait", "N frames"},
 };
 
 bool is_number(const std::string& s, bool integer) {
@@ -40,7 +50,9 @@ bool is_number(const std::string& s, bool integer) {
 
 std::string script_verbs() {
   std::string out;
-  for (const Verb& v : kVerbs) out += std::string(out.empty() ? "" : ", ") + v.name + (v.arg[0] ? std::string(" ") + v.arg : "");
+  for (const Verb& v : kVerbs)
+    out +=
+        std::string(out.empty() ? "" : ", ") + v.name + (v.arg[0] ? std::string(" ") + v.arg : "");
   return out;
 }
 
@@ -60,7 +72,8 @@ std::vector<ScriptAction> parse_script(const std::string& text) {
     for (const Verb& k : kVerbs)
       if (a.verb == k.name) v = &k;
     const std::string where = "--script action " + std::to_string(n) + " '" + item + "': ";
-    if (!v) throw std::invalid_argument(where + "unknown action; expected one of: " + script_verbs());
+    if (!v)
+      throw std::invalid_argument(where + "unknown action; expected one of: " + script_verbs());
     const std::string want = v->arg;
     if (want.empty() && !a.arg.empty()) throw std::invalid_argument(where + "takes no argument");
     if (!want.empty() && a.arg.empty()) throw std::invalid_argument(where + "expects " + want);
@@ -72,9 +85,11 @@ std::vector<ScriptAction> parse_script(const std::string& text) {
       std::istringstream p(a.arg);
       double x = 0, y = 0;
       std::string extra;
-      if (!(p >> x >> y) || (p >> extra)) throw std::invalid_argument(where + "expects X Y in pixels");
+      if (!(p >> x >> y) || (p >> extra))
+        throw std::invalid_argument(where + "expects X Y in pixels");
     }
-    if (a.verb == "set" && a.arg.find('=') == std::string::npos) throw std::invalid_argument(where + "expects KEY=VALUE");
+    if (a.verb == "set" && a.arg.find('=') == std::string::npos)
+      throw std::invalid_argument(where + "expects KEY=VALUE");
     out.push_back(a);
   }
   if (out.empty()) throw std::invalid_argument("--script: no actions (separate them with ';')");

@@ -8,7 +8,8 @@
 namespace icedem::gui {
 
 struct ScriptAction {
-  std::string verb;  // play, pause, step, advance, reset, speed, view, color, set, scene, pick, help, screenshot, wait
+  std::string verb;  // play, pause, step, advance, reset, speed, view, color, set, scene, pick,
+                     // help, screenshot, wait
   std::string arg;   // the rest of the action, trimmed
 };
 

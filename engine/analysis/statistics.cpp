@@ -37,7 +37,8 @@ LinearFit linear_fit(const std::vector<double>& x, const std::vector<double>& y)
 
 double batch_mean_stderr(const std::vector<double>& values, int batches) {
   const size_t n = values.size();
-  if (batches < 2 || n < 2 * static_cast<size_t>(batches)) return std::numeric_limits<double>::quiet_NaN();
+  if (batches < 2 || n < 2 * static_cast<size_t>(batches))
+    return std::numeric_limits<double>::quiet_NaN();
   std::vector<double> means(static_cast<size_t>(batches), 0.0);
   for (int b = 0; b < batches; ++b) {
     const size_t lo = n * static_cast<size_t>(b) / static_cast<size_t>(batches);
