@@ -375,6 +375,15 @@ int main(int argc, char** argv) {
           Vec3 o, dir;
           render::pixel_ray(cam, x, y, fb_w, fb_h, &o, &dir);
           opt.selected = render::pick_particle(v, o, dir);
+        } else if (a.verb == "orbit" || a.verb == "pan") {
+          double dx = 0, dy = 0;  // pixels of drag, as the mouse handler passes them
+          std::sscanf(a.arg.c_str(), "%lf %lf", &dx, &dy);
+          if (a.verb == "orbit")
+            cam.orbit(dx, dy);
+          else
+            cam.pan(dx, dy, fb_h);
+        } else if (a.verb == "zoom") {
+          cam.zoom(std::atof(a.arg.c_str()));
         } else if (a.verb == "help") {
           show_help = !show_help;
         } else if (a.verb == "screenshot") {
@@ -385,11 +394,13 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr,
                      "icedem-gui: script %zu '%s%s%s': t = %.6f s, steps %lld, %s, speed %.3g, particles %d, bonds "
-                     "broken %d, view %s, colour %s, selected %d, help %s, scene %s%s%s\n",
+                     "broken %d, view %s, colour %s, selected %d, help %s, scene %s, camera yaw %.5f pitch %.5f "
+                     "distance %.6g target (%.5f, %.5f, %.5f) fb %dx%d%s%s\n",
                      next_action, a.verb.c_str(), a.arg.empty() ? "" : " ", a.arg.c_str(), st.time, st.steps,
                      st.playing ? "playing" : "paused", double(speed_f), st.particles, st.bonds_broken,
                      view_name.c_str(), render::field_name(opt.field), opt.selected, show_help ? "on" : "off",
-                     fs::path(scene_path).filename().c_str(), failed.empty() ? "" : "; FAILED: ", failed.c_str());
+                     fs::path(scene_path).filename().c_str(), cam.yaw, cam.pitch, cam.distance, cam.target.x,
+                     cam.target.y, cam.target.z, fb_w, fb_h, failed.empty() ? "" : "; FAILED: ", failed.c_str());
         if (!failed.empty()) script_failed = true;
       }
       script_done = next_action >= script.size() && wait_frames == 0;

@@ -1,5 +1,6 @@
 #include "gui/script.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -30,6 +31,9 @@ const Verb kVerbs[] = {
     {"set", "KEY=VALUE (rebuilds)"},
     {"scene", "FILE name in the scene list"},
     {"pick", "X Y pixels"},
+    {"orbit", "DX DY pixels of drag"},
+    {"pan", "DX DY pixels of drag"},
+    {"zoom", "N wheel steps"},
     {"help", ""},
     {"screenshot", "FILE.png"},
     {"wait", "N frames"},
@@ -81,7 +85,13 @@ std::vector<ScriptAction> parse_script(const std::string& text) {
       throw std::invalid_argument(where + "expects a whole number > 0");
     if ((a.verb == "advance" || a.verb == "speed") && !is_number(a.arg, false))
       throw std::invalid_argument(where + "expects a number > 0");
-    if (a.verb == "pick") {
+    if (a.verb == "zoom") {
+      char* end = nullptr;
+      const double z = std::strtod(a.arg.c_str(), &end);
+      if (*end != 0 || !(std::abs(z) < 1e3))
+        throw std::invalid_argument(where + "expects a number of wheel steps");
+    }
+    if (a.verb == "pick" || a.verb == "orbit" || a.verb == "pan") {
       std::istringstream p(a.arg);
       double x = 0, y = 0;
       std::string extra;

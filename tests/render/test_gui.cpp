@@ -3,6 +3,7 @@
 // parameter rebuild, scene picker, picking, help, screenshot) and logs the state after each.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -57,6 +58,10 @@ std::string script_line(const std::string& log, int n) {
     if (l.rfind(head, 0) == 0) return l;
   return "";
 }
+double number_after(const std::string& line, const std::string& key) {
+  const auto at = line.find(key);
+  return at == std::string::npos ? NAN : std::stod(line.substr(at + key.size()));
+}
 long long steps_of(const std::string& line) {
   const auto at = line.find("steps ");
   return at == std::string::npos ? -1 : std::stoll(line.substr(at + 6));
@@ -79,7 +84,7 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
       "color speed", "view bow", "help",    "speed 0.5", "set ice.particle_diameter=0.4",
       "wait 60",     "play",     "wait 30", "pause",     "wait 10", "reset",
       "wait 30",     "scene demo-small-ship.toml",
-      "wait 60",     "screenshot " + shot.string(),      "play"};
+      "wait 60",     "screenshot " + shot.string(),      "orbit 100 -20", "pan 50 0", "zoom 2", "play"};
   std::string script;
   for (const auto& a : actions) script += a + "; ";
   const int rc = test::run("xvfb-run -a -s '-screen 0 640x480x24' " + gui.string() + " " + scene +
@@ -107,6 +112,19 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   EXPECT_EQ(steps_of(line[19]), 0) << "reset (while paused) returns to t = 0: " << line[19];
   EXPECT_NE(line[21].find("scene demo-small-ship.toml"), std::string::npos) << line[21];
   EXPECT_EQ(line[21].find("particles 449,"), std::string::npos) << "the picked scene has its own cover";
+  // The mouse camera, by the same calls the mouse handler makes; each line shows the camera
+  // after its own action. Orbit: yaw -= 0.008 rad per pixel, pitch += 0.008 per pixel (printed
+  // to 1e-5). Pan of 50 px moves the target by 50 pixel sizes at its depth, 2 d tan(fov/2) / h
+  // each (fov 0.7 rad, h the framebuffer height). Zoom: distance x 0.88 per wheel step.
+  const double yaw0 = number_after(line[21], "yaw "), pitch0 = number_after(line[21], "pitch ");
+  EXPECT_NEAR(number_after(line[22], "yaw "), yaw0 - 0.8, 2e-5) << line[21] << "\n" << line[22];
+  EXPECT_NEAR(number_after(line[22], "pitch "), pitch0 - 0.16, 2e-5) << line[22];
+  const double d = number_after(line[23], "distance "), h = number_after(line[23], "fb 480x");
+  const double tx0 = number_after(line[22], "target ("), tx1 = number_after(line[23], "target (");
+  const auto ty = [&](const std::string& l) { return std::stod(l.substr(l.find(", ", l.find("target (")) + 2)); };
+  const double moved = std::hypot(tx1 - tx0, ty(line[23]) - ty(line[22]));
+  EXPECT_NEAR(moved, 50 * 2 * d * std::tan(0.35) / h, 1e-4 + 1e-3 * moved) << line[22] << "\n" << line[23];
+  EXPECT_NEAR(number_after(line[24], "distance ") / d, 0.88 * 0.88, 1e-5) << line[24];
   test::Image im;
   ASSERT_TRUE(read_png(shot.string(), &im.w, &im.h, &im.px)) << out;
   EXPECT_EQ(im.w, 480);
