@@ -8,7 +8,14 @@ target_compile_definitions(icedem_tests PRIVATE
 target_link_libraries(icedem_tests PRIVATE icedem_cli GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(icedem_tests icedem)
 include(GoogleTest)
-gtest_discover_tests(icedem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Under the sanitizers, LeakSanitizer skips leaks inside the system's GL and window libraries
+# (listed, with the reason, in the file); the tests that render (directly or through `icedem`
+# subprocesses that draw plots) would otherwise fail on Mesa's own allocations.
+set(ICEDEM_TEST_ENV "")
+if(ICEDEM_SANITIZE)
+  set(ICEDEM_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan-gl-drivers.supp")
+endif()
+gtest_discover_tests(icedem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${ICEDEM_TEST_ENV}")
 
 # Front-end tests live in their own binary so the headless build skips them.
 file(GLOB ICEDEM_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
@@ -23,5 +30,6 @@ if(ICEDEM_FRONTEND AND ICEDEM_RENDER_TESTS)
   if(TARGET icedem-gui)
     add_dependencies(icedem_render_tests icedem-gui)  # the window test runs it
   endif()
-  gtest_discover_tests(icedem_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(icedem_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${ICEDEM_TEST_ENV}")
 endif()

@@ -17,14 +17,25 @@ target_compile_definitions(icedem_imgui_gl3 PRIVATE IMGUI_OPENGL3_SOURCE="${IMGU
 target_include_directories(icedem_imgui_gl3 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(icedem_imgui_gl3 SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
 target_link_libraries(icedem_imgui_gl3 PUBLIC PkgConfig::IMGUI)
+if(ICEDEM_SANITIZE)
+  # Debian's imgui 1.86 loader declares `GL3WglProc ptr[53]` but loads 54 names into it (the
+  # union's struct holds all 54, so the write stays inside the object); UBSan's bounds check
+  # flags it. Off for this third-party file only; every other check stays on.
+  target_compile_options(icedem_imgui_gl3 PRIVATE -fno-sanitize=bounds)
+endif()
 
-# GL contexts: OSMesa (off-screen) and GLFW (window), in separate files.
-add_library(icedem_context STATIC
-  ${ICEDEM_ROOT}/app/context/osmesa_context.cpp
-  ${ICEDEM_ROOT}/app/context/glfw_context.cpp)
-target_include_directories(icedem_context PUBLIC ${ICEDEM_ROOT}/app)
-target_compile_options(icedem_context PRIVATE ${ICEDEM_WARNINGS})
-target_link_libraries(icedem_context PUBLIC PkgConfig::OSMESA glfw)
+# GL contexts: OSMesa (off-screen) and GLFW (window), one library each, so `icedem` links no
+# GLFW or X11 even where the linker keeps every named library (GCC drops --as-needed under
+# -fsanitize, for one).
+add_library(icedem_context_osmesa STATIC ${ICEDEM_ROOT}/app/context/osmesa_context.cpp)
+target_include_directories(icedem_context_osmesa PUBLIC ${ICEDEM_ROOT}/app)
+target_compile_options(icedem_context_osmesa PRIVATE ${ICEDEM_WARNINGS})
+target_link_libraries(icedem_context_osmesa PUBLIC PkgConfig::OSMESA)
+
+add_library(icedem_context_glfw STATIC ${ICEDEM_ROOT}/app/context/glfw_context.cpp)
+target_include_directories(icedem_context_glfw PUBLIC ${ICEDEM_ROOT}/app)
+target_compile_options(icedem_context_glfw PRIVATE ${ICEDEM_WARNINGS})
+target_link_libraries(icedem_context_glfw PUBLIC glfw)
 
 # Shaders from shaders/ embedded as strings at build time.
 file(GLOB ICEDEM_SHADERS CONFIGURE_DEPENDS ${ICEDEM_SHADER_DIR}/*.vert ${ICEDEM_SHADER_DIR}/*.frag)
@@ -43,7 +54,7 @@ target_include_directories(icedem_render PUBLIC ${ICEDEM_ROOT}/app)
 target_compile_options(icedem_render PRIVATE ${ICEDEM_WARNINGS})
 target_compile_definitions(icedem_render PUBLIC ICEDEM_SHADER_SOURCE_DIR="${ICEDEM_SHADER_DIR}")
 # Order matters: our backend before libimgui.a, imgui before stb (stack.md).
-target_link_libraries(icedem_render PUBLIC icedem_engine icedem_context icedem_imgui_gl3
+target_link_libraries(icedem_render PUBLIC icedem_engine icedem_context_osmesa icedem_imgui_gl3
   PkgConfig::IMGUI PkgConfig::STB)
 
 # Benchmark: one 1280x720 frame of 100,000 spheres off-screen, median of several.

@@ -16,6 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Prefix of every window run. In the sanitizer build (scripts/test-sanitize.sh) the GLX driver
+// that GLFW loads with dlopen, and unloads in glfwTerminate, leaves two 56-byte blocks whose
+// allocating library is gone by the time LeakSanitizer looks, so no suppression can name it.
+// Leak checking is therefore off for the window binary alone; ASan's memory-error checks and
+// UBSan stay on, and the renderer it shares with `icedem render` is leak-checked by the
+// off-screen tests. Outside the sanitizer build the variable is read by nothing.
+const std::string kXvfb = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 640x480x24' ";
+
 TEST(Gui, OpensUnderXvfbRunsFramesAndWritesAScreenshot) {
   std::string out;
   if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
@@ -24,7 +32,7 @@ TEST(Gui, OpensUnderXvfbRunsFramesAndWritesAScreenshot) {
   const fs::path shot = fs::temp_directory_path() / "icedem_gui_test.png";
   fs::remove(shot);
   const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
-  const int rc = test::run("xvfb-run -a -s '-screen 0 640x480x24' " + gui.string() + " " + scene +
+  const int rc = test::run(kXvfb + gui.string() + " " + scene +
                                " --size 480x320 --frames 5 --view top --screenshot " + shot.string(),
                            &out);
   ASSERT_EQ(rc, 0) << out;
@@ -87,7 +95,7 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
       "wait 60",     "screenshot " + shot.string(),      "orbit 100 -20", "pan 50 0", "zoom 2", "play"};
   std::string script;
   for (const auto& a : actions) script += a + "; ";
-  const int rc = test::run("xvfb-run -a -s '-screen 0 640x480x24' " + gui.string() + " " + scene +
+  const int rc = test::run(kXvfb + gui.string() + " " + scene +
                                " --size 480x320 --view top --threads 1 --script '" + script + "'",
                            &out);
   ASSERT_EQ(rc, 0) << out;
