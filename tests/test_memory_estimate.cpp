@@ -28,10 +28,10 @@ double particle_bytes(const Particles& P) {
 }
 
 double bond_bytes(const Bonds& B) {
-  return bytes_of(B.i) + bytes_of(B.j) + bytes_of(B.state) + bytes_of(B.length0) + bytes_of(B.radius) +
+  return bytes_of(B.i) + bytes_of(B.j) + bytes_of(B.type) + bytes_of(B.state) + bytes_of(B.length0) + bytes_of(B.radius) +
          bytes_of(B.kn) + bytes_of(B.ks) + bytes_of(B.fs) + bytes_of(B.mn) + bytes_of(B.ms) + bytes_of(B.kappa) +
          bytes_of(B.energy0) + bytes_of(B.damage) + bytes_of(B.ratio) + bytes_of(B.break_time) +
-         bytes_of(B.break_mode) + bytes_of(B.f_on_i) + bytes_of(B.t_on_i) + bytes_of(B.t_on_j);
+         bytes_of(B.break_mode);
 }
 
 // Resident set size of this process (bytes), from /proc/self/status.
@@ -63,13 +63,13 @@ void expect_counts_match(const Params& p) {
 TEST(MemoryEstimate, PerItemBytesAreTheDocumentedOnes) {
   // The numbers in memory_estimate.h's comment (64-bit build).
   EXPECT_EQ(bytes_per_particle_state(), 181);
-  EXPECT_EQ(bytes_per_bond_state(), 202);
-  EXPECT_EQ(bytes_per_bond(), 252);
+  EXPECT_EQ(bytes_per_bond_state(), 134);
+  EXPECT_EQ(bytes_per_bond(), 174);
   EXPECT_EQ(bytes_per_pair(), 146);
   Params p;
-  EXPECT_EQ(bytes_per_particle(p), 181 + 4 + 48 + 81);
+  EXPECT_EQ(bytes_per_particle(p), 181 + 48 + 81);
   p.ship.enabled = false;
-  EXPECT_EQ(bytes_per_particle(p), 181 + 4 + 48);
+  EXPECT_EQ(bytes_per_particle(p), 181 + 48);
 }
 
 TEST(MemoryEstimate, CountsEqualBuildIceCoverForTheDefaultScene) {

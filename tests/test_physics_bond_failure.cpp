@@ -103,9 +103,9 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
       const Bonds& B = sim->bonds();
       const Particles& P = sim->particles();
       const double delta = norm(P.pos[1] - P.pos[0]) - kL0;
-      // f_on_i is the force on particle 0 (i): toward particle 1 (+x) in tension.
-      s.push_back({delta, B.f_on_i[0].x, B.damage[0], B.state[0]});
-      peak = std::max(peak, B.f_on_i[0].x);
+      // The bond is all that acts on particle 0 (i): its force points to particle 1 (+x) in tension.
+      s.push_back({delta, P.force[0].x, B.damage[0], B.state[0]});
+      peak = std::max(peak, P.force[0].x);
     }
     double max_err = 0, last_intact = 0, first_broken = INFINITY;
     bool damage_monotone = true;
@@ -169,8 +169,8 @@ TEST(PhysicsBond, ShearBreaksByEquationTwoWithShearMode) {
     sim->step();
     const Bonds& B = sim->bonds();
     const double y = sim->particles().pos[1].y;
-    const double F = norm(B.f_on_i[0]);
-    const double Fs = std::abs(B.f_on_i[0].y);
+    const double F = norm(sim->particles().force[0]);  // the bond is all that acts on it
+    const double Fs = std::abs(sim->particles().force[0].y);
     if (B.state[0] == kBroken) {
       if (first_broken < 0) first_broken = y;
       EXPECT_EQ(F, 0.0);

@@ -37,9 +37,7 @@ void Bonds::resize(int nb) {
   ratio.assign(nb, 0);
   break_time.assign(nb, -1);
   break_mode.assign(nb, kTensile);
-  f_on_i.assign(nb, {});
-  t_on_i.assign(nb, {});
-  t_on_j.assign(nb, {});
+  block_start.clear();
 }
 
 }  // namespace icedem

@@ -55,6 +55,10 @@ struct BondType {
 
 // Parallel bonds (Potyondy & Cundall 2004) between particles i < j. nb = number of bonds.
 // A broken bond stays in the arrays with state kBroken, so indices never shift.
+// The simulation sorts them by i and cuts them into blocks of consecutive particles
+// (block_bonds) such that blocks two apart share no particle, so the bond loop adds each
+// bond's force to both its particles directly: even blocks in parallel, then odd ones, with
+// no race, no atomics and a summation order that does not depend on the thread count.
 struct Bonds {
   std::vector<int32_t> i, j;      // particle indices                              nb
   std::vector<uint8_t> state;     // BondState                                     nb
@@ -73,10 +77,8 @@ struct Bonds {
   std::vector<float> ratio;       // current max(sigma/sigma_c, tau/tau_c)          nb
   std::vector<double> break_time; // s; < 0 while not broken                       nb
   std::vector<uint8_t> break_mode;// BreakMode: which of eq. [1], [2] failed it      nb
-  // Per-step outputs of the bond loop, gathered per particle in a fixed order.
-  std::vector<Vec3> f_on_i;       // force on particle i (N); -f_on_i acts on j     nb
-  std::vector<Vec3> t_on_i;       // torque on particle i (N m)                     nb
-  std::vector<Vec3> t_on_j;       // torque on particle j (N m)                     nb
+  // Block k's bonds are [block_start[k], block_start[k + 1]); empty until block_bonds.
+  std::vector<int32_t> block_start;   //                                          blocks + 1
 
   int size() const { return static_cast<int>(i.size()); }
   void resize(int nb);

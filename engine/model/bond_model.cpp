@@ -2,26 +2,38 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace icedem {
 namespace {
 
-// Turns a stored tangential vector with the bond over the step: first by the rotation that
-// takes the old axis a onto the new axis b (Rodrigues, k = a x b, c = a . b), then by the
-// pair's mean spin phi about the new axis. A pair that turns rigidly thus carries its shear
-// force and bending moment with it, and they do no spurious work.
-inline Vec3 turn(const Vec3& v, const Vec3& a, const Vec3& b, double phi) {
-  const Vec3 k = cross(a, b);
-  const double c = dot(a, b);
-  Vec3 r = v * c + cross(k, v) + k * (dot(k, v) / (1 + c));
-  // Small spin: cos and sin to third order (phi is a rotation per step, far below 1e-2).
-  const double p2 = phi * phi;
-  const double cp = 1 - 0.5 * p2, sp = phi * (1 - p2 / 6);
-  r = r * cp + cross(b, r) * sp + b * (dot(b, r) * (1 - cp));
-  return r - b * dot(r, b);  // keep it exactly in the plane despite rounding
-}
+// The turn of a bond over one step, shared by its shear force and bending moment: first the
+// rotation that takes the old axis a onto the new axis b (Rodrigues, k = a x b, c = a . b),
+// then the pair's mean spin phi about the new axis. A pair that turns rigidly thus carries
+// its shear force and bending moment with it, and they do no spurious work.
+struct Turn {
+  Vec3 k, b;
+  double c, inv_1pc;  // a . b and 1 / (1 + a . b)
+  double cp, sp;      // cos phi, sin phi
+  Turn(const Vec3& a, const Vec3& b_, double phi) : k(cross(a, b_)), b(b_), c(dot(a, b_)) {
+    inv_1pc = 1 / (1 + c);
+    // Small spin: cos and sin to third order (phi is a rotation per step, far below 1e-2).
+    const double p2 = phi * phi;
+    cp = 1 - 0.5 * p2;
+    sp = phi * (1 - p2 / 6);
+  }
+  Vec3 operator()(const Vec3& v) const {
+    Vec3 r = v * c + cross(k, v) + k * (dot(k, v) * inv_1pc);
+    r = r * cp + cross(b, r) * sp + b * (dot(b, r) * (1 - cp));
+    return r - b * dot(r, b);  // keep it exactly in the plane despite rounding
+  }
+};
 
 }  // namespace
 
@@ -42,7 +54,7 @@ void bond_types(const Particles& P, Bonds& B, const BondParams& bp) {
   for (int b = 0; b < B.size(); ++b) {
     const int i = B.i[b], j = B.j[b];
     const std::array<double, 8> key{B.length0[b], B.radius[b], B.kn[b],     B.ks[b],
-                                    P.mass[i],     P.mass[j],   P.radius[i], P.radius[j]};
+                                    P.mass[i],    P.mass[j],   P.radius[i], P.radius[j]};
     auto [it, fresh] = seen.emplace(key, static_cast<uint32_t>(B.types.size()));
     if (fresh) {
       const double R = B.radius[b], A = kPi * R * R, I = 0.25 * kPi * R * R * R * R, J = 2 * I;
@@ -69,97 +81,139 @@ void bond_types(const Particles& P, Bonds& B, const BondParams& bp) {
   }
 }
 
-BondStepResult bond_forces(const Particles& P, Bonds& B, const BondParams& bp, double dt, double t) {
+void block_bonds(Bonds& B, int n) {
   const int nb = B.size();
+  // Each bond from its lower particle; sorted by it (a stable sort: the lattice's bonds,
+  // made in particle order, stay where they are).
+  for (int b = 0; b < nb; ++b)
+    if (B.i[b] > B.j[b]) std::swap(B.i[b], B.j[b]);  // before any step: no history to turn
+  std::vector<int32_t> order(nb);                    // order[new position] = old index
+  for (int b = 0; b < nb; ++b) order[b] = b;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int32_t x, int32_t y) { return B.i[x] < B.i[y]; });
+  auto permute = [&](auto& v) {
+    if (v.size() != static_cast<size_t>(nb)) return;  // an array not in use (e.g. type)
+    auto old = v;
+    for (int k = 0; k < nb; ++k) v[k] = old[order[k]];
+  };
+  permute(B.i), permute(B.j), permute(B.state), permute(B.length0), permute(B.radius),
+      permute(B.kn);
+  permute(B.ks), permute(B.type), permute(B.fs), permute(B.mn), permute(B.ms), permute(B.kappa);
+  permute(B.energy0), permute(B.damage), permute(B.ratio), permute(B.break_time),
+      permute(B.break_mode);
+
+  // Blocks of W consecutive particles, W >= the largest j - i: block k's bonds reach
+  // particles [k W, (k + 2) W) at most, so blocks k and k + 2 share none. W does not depend
+  // on the thread count, so neither does any particle's summation order.
+  int span = 1;
+  for (int b = 0; b < nb; ++b) span = std::max(span, B.j[b] - B.i[b]);
+  const int width = std::max({span, (n + kBondBlocks - 1) / kBondBlocks, 1});
+  const int blocks = std::max(1, (n + width - 1) / width);
+  B.block_start.assign(blocks + 1, nb);
+  int b = 0;
+  for (int k = 0; k < blocks; ++k) {
+    while (b < nb && B.i[b] < k * width) ++b;
+    B.block_start[k] = b;
+  }
+}
+
+BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t) {
+  const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);
   const double inv_sigma = bp.strength > 0 ? 1.0 / bp.strength : INFINITY;
   const double inv_tau = bp.shear_strength > 0 ? 1.0 / bp.shear_strength : INFINITY;
   const BondType* types = B.types.data();
   double dissipated = 0;
   int broke = 0;
-#pragma omp parallel for schedule(static) reduction(+ : dissipated, broke)
-  for (int b = 0; b < nb; ++b) {
-    if (B.state[b] == kBroken) {
-      B.f_on_i[b] = B.t_on_i[b] = B.t_on_j[b] = Vec3{};
-      continue;
-    }
-    const BondType& T = types[B.type[b]];
-    const int i = B.i[b], j = B.j[b];
-    const Vec3 d = P.pos[j] - P.pos[i];
-    const double L = std::sqrt(norm2(d)), inv_l = 1 / L;
-    const Vec3 n = d * inv_l;  // unit axis from i to j
-    // The axis at the start of the step: positions moved by v dt in the drift.
-    const Vec3 d0 = d - (P.vel[j] - P.vel[i]) * dt;
-    const Vec3 n0 = d0 / std::sqrt(norm2(d0));
-    const double spin = 0.5 * dot(P.omega[i] + P.omega[j], n) * dt;
-    const Vec3 ai = n * (L * T.frac_i), aj = n * (L * (T.frac_i - 1));  // arms to the bond centre
-    // Relative velocity of j's side of the bond against i's side, at the bond centre.
-    const Vec3 dv = (P.vel[j] + cross(P.omega[j], aj)) - (P.vel[i] + cross(P.omega[i], ai));
-    const double dvn = dot(dv, n);
-    const Vec3 dvt = dv - n * dvn;
-    const Vec3 dw = P.omega[j] - P.omega[i];
-    const double dwn = dot(dw, n);
-    const Vec3 dwt = dw - n * dwn;
+#pragma omp parallel reduction(+ : dissipated, broke)
+  for (int parity = 0; parity < 2; ++parity) {
+    // Even blocks, then odd ones; the loop's closing barrier ends the first half before the
+    // second touches the particles they share.
+#pragma omp for schedule(static)
+    for (int k = parity; k < blocks; k += 2)
+      for (int b = B.block_start[k]; b < B.block_start[k + 1]; ++b) {
+        if (B.state[b] == kBroken) continue;
+        const BondType& T = types[B.type[b]];
+        const int i = B.i[b], j = B.j[b];
+        const Vec3 d = P.pos[j] - P.pos[i];
+        const double L = std::sqrt(norm2(d)), inv_l = 1 / L;
+        const Vec3 n = d * inv_l;  // unit axis from i to j
+        // The axis at the start of the step: positions moved by v dt in the drift.
+        const Vec3 d0 = d - (P.vel[j] - P.vel[i]) * dt;
+        const Vec3 n0 = d0 * (1 / std::sqrt(norm2(d0)));
+        const double spin = 0.5 * dot(P.omega[i] + P.omega[j], n) * dt;
+        const Vec3 ai = n * (L * T.frac_i),
+                   aj = n * (L * (T.frac_i - 1));  // arms to the bond centre
+        // Relative velocity of j's side of the bond against i's side, at the bond centre.
+        const Vec3 dv = (P.vel[j] + cross(P.omega[j], aj)) - (P.vel[i] + cross(P.omega[i], ai));
+        const double dvn = dot(dv, n);
+        const Vec3 dvt = dv - n * dvn;
+        const Vec3 dw = P.omega[j] - P.omega[i];
+        const double dwn = dot(dw, n);
+        const Vec3 dwt = dw - n * dwn;
 
-    // Elastic forces on particle i, tension positive. The normal force is the summed
-    // increment k_n A dUn, taken exactly as k_n A (L - L0) so it does not drift.
-    const double fn = T.kn_a * (L - T.length0);
-    const Vec3 fs = turn(B.fs[b], n0, n, spin) + dvt * (T.ks_a * dt);  // dFs = k_s A dUs
-    const double mn = B.mn[b] + T.ks_j * dwn * dt;                     // dMn = k_s J dtheta_n
-    const Vec3 ms = turn(B.ms[b], n0, n, spin) + dwt * (T.kn_i * dt);  // dMs = k_n I dtheta_s
-    B.fs[b] = fs;
-    B.mn[b] = mn;
-    B.ms[b] = ms;
+        // Elastic forces on particle i, tension positive. The normal force is the summed
+        // increment k_n A dUn, taken exactly as k_n A (L - L0) so it does not drift.
+        const double fn = T.kn_a * (L - T.length0);
+        const Turn turn(n0, n, spin);
+        const Vec3 fs = turn(B.fs[b]) + dvt * (T.ks_a * dt);  // dFs = k_s A dUs
+        const double mn = B.mn[b] + T.ks_j * dwn * dt;        // dMn = k_s J dtheta_n
+        const Vec3 ms = turn(B.ms[b]) + dwt * (T.kn_i * dt);  // dMs = k_n I dtheta_s
+        B.fs[b] = fs;
+        B.mn[b] = mn;
+        B.ms[b] = ms;
 
-    // Largest stresses in the bond section: seed eq. [1] (tension positive) and eq. [2].
-    const double sigma = fn * T.inv_area + std::sqrt(norm2(ms)) * T.r_over_i;
-    const double tau = std::sqrt(norm2(fs)) * T.inv_area + std::abs(mn) * T.r_over_j;
-    const double rs = sigma * inv_sigma, rt = tau * inv_tau;
-    const double ratio = std::max(rs, rt);
-    B.ratio[b] = static_cast<float>(ratio);
+        // Largest stresses in the bond section: seed eq. [1] (tension positive) and eq. [2].
+        const double sigma = fn * T.inv_area + std::sqrt(norm2(ms)) * T.r_over_i;
+        const double tau = std::sqrt(norm2(fs)) * T.inv_area + std::abs(mn) * T.r_over_j;
+        const double rs = sigma * inv_sigma, rt = tau * inv_tau;
+        const double ratio = std::max(rs, rt);
+        B.ratio[b] = static_cast<float>(ratio);
 
-    // Softening (Fig. 1b): past the strength the bond unloads along k2 until delta_max.
-    const double d_old = B.damage[b];
-    double dmg = d_old;
-    // Undamaged elastic energy, kept every step: a stiff, brittle bond can cross the whole
-    // softening branch within one step, and its release is then booked from the last one.
-    const double e0 = fn * fn * T.half_inv[0] + norm2(fs) * T.half_inv[1] + mn * mn * T.half_inv[2] +
-                      norm2(ms) * T.half_inv[3];
-    if (ratio >= 1) {
-      if (ratio > B.kappa[b]) B.kappa[b] = ratio;
-      dmg = std::max(d_old, bond_damage(B.kappa[b], mu));
-      // Energy released by the damage increment: (d' - d) times the undamaged energy, taken
-      // at the middle of the step (trapezoid), as the velocity-Verlet kicks apply the force.
-      const double e_prev = B.energy0[b] >= 0 ? B.energy0[b] : e0;
-      if (dmg > d_old) dissipated += (dmg - d_old) * 0.5 * (e0 + e_prev);
-    }
-    B.energy0[b] = e0;
-    if (dmg >= 1.0) {
-      B.state[b] = kBroken;
-      B.damage[b] = 1.0f;
-      B.break_time[b] = t;
-      B.break_mode[b] = rs >= rt ? kTensile : kShear;
-      B.f_on_i[b] = B.t_on_i[b] = B.t_on_j[b] = Vec3{};
-      ++broke;
-      continue;
-    }
-    double keep = 1, damp = 1;
-    if (dmg > 0) {
-      B.damage[b] = static_cast<float>(dmg);
-      B.state[b] = kSoftening;
-      keep = 1.0 - dmg;
-      damp = std::sqrt(keep);  // the damper follows the softened stiffness
-    }
-    // Viscous damping of the bond's relative motion (critical ratio bp.damping).
-    const double cn = T.cn * damp, cs = T.cs * damp;
-    const Vec3 fdamp = n * (cn * dvn) + dvt * cs;
-    dissipated += (cn * dvn * dvn + cs * norm2(dvt)) * dt;
+        // Softening (Fig. 1b): past the strength the bond unloads along k2 until delta_max.
+        const double d_old = B.damage[b];
+        double dmg = d_old;
+        // Undamaged elastic energy, kept every step: a stiff, brittle bond can cross the whole
+        // softening branch within one step, and its release is then booked from the last one.
+        const double e0 = fn * fn * T.half_inv[0] + norm2(fs) * T.half_inv[1] +
+                          mn * mn * T.half_inv[2] + norm2(ms) * T.half_inv[3];
+        if (ratio >= 1) {
+          if (ratio > B.kappa[b]) B.kappa[b] = ratio;
+          dmg = std::max(d_old, bond_damage(B.kappa[b], mu));
+          // Energy released by the damage increment: (d' - d) times the undamaged energy, taken
+          // at the middle of the step (trapezoid), as the velocity-Verlet kicks apply the force.
+          const double e_prev = B.energy0[b] >= 0 ? B.energy0[b] : e0;
+          if (dmg > d_old) dissipated += (dmg - d_old) * 0.5 * (e0 + e_prev);
+        }
+        B.energy0[b] = e0;
+        if (dmg >= 1.0) {
+          B.state[b] = kBroken;
+          B.damage[b] = 1.0f;
+          B.break_time[b] = t;
+          B.break_mode[b] = rs >= rt ? kTensile : kShear;
+          ++broke;
+          continue;
+        }
+        double keep = 1, damp = 1;
+        if (dmg > 0) {
+          B.damage[b] = static_cast<float>(dmg);
+          B.state[b] = kSoftening;
+          keep = 1.0 - dmg;
+          damp = std::sqrt(keep);  // the damper follows the softened stiffness
+        }
+        // Viscous damping of the bond's relative motion (critical ratio bp.damping).
+        const double cn = T.cn * damp, cs = T.cs * damp;
+        const Vec3 fdamp = n * (cn * dvn) + dvt * cs;
+        dissipated += (cn * dvn * dvn + cs * norm2(dvt)) * dt;
 
-    const Vec3 f = (n * fn + fs) * keep + fdamp;   // on i; -f on j
-    const Vec3 m = (n * mn + ms) * keep;            // moment on i; -m on j
-    B.f_on_i[b] = f;
-    B.t_on_i[b] = cross(ai, f) + m;
-    B.t_on_j[b] = cross(aj, -f) - m;
+        const Vec3 f = (n * fn + fs) * keep + fdamp;  // on i; -f on j
+        const Vec3 m = (n * mn + ms) * keep;          // moment on i; -m on j
+        // No bond of another block running now touches i or j: plain adds, no race.
+        P.force[i] += f;
+        P.torque[i] += cross(ai, f) + m;
+        P.force[j] -= f;
+        P.torque[j] += cross(aj, -f) - m;
+      }
   }
   return {dissipated, broke};
 }

@@ -12,9 +12,22 @@ struct BondStepResult {
 };
 
 // Updates every unbroken bond's elastic forces incrementally from the particles' motion
-// over dt, applies damage, and writes each bond's force and torques (Bonds::f_on_i, t_on_i,
-// t_on_j). Bonds that break get state kBroken and break_time = t. Thread-parallel over bonds.
-BondStepResult bond_forces(const Particles& P, Bonds& B, const BondParams& bp, double dt, double t);
+// over dt, applies damage, and adds each bond's force and torques to its two particles
+// (P.force, P.torque, which the caller has started, e.g. with the weights). Bonds that break
+// get state kBroken and break_time = t. The bonds must be in blocks (block_bonds); the loop
+// is thread-parallel over blocks, and each particle receives its bonds' forces in the same
+// order whatever the number of threads.
+BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t);
+
+// Puts every bond's lower particle first (i < j), sorts the bonds by i (every per-bond
+// array; stable, so a lattice's bonds keep their order) and cuts them into blocks of
+// consecutive particles (B.block_start) at least as wide as the largest j - i, so that
+// blocks two apart share no particle: bond_forces runs the even blocks in parallel, then
+// the odd ones, each block's bonds in order. The block width depends on n and the bonds
+// only (at least n / kBondBlocks particles), never on the thread count. For the lattice
+// (particle index (ix ny + iy) layers + iz) the widest bond spans ny x layers particles.
+constexpr int kBondBlocks = 64;
+void block_bonds(Bonds& B, int n);
 
 // Fills B.type and B.types from each bond's geometry, stiffness and end masses. Call once
 // the bonds are made (Simulation does).
@@ -24,7 +37,9 @@ void bond_types(const Particles& P, Bonds& B, const BondParams& bp);
 double bond_energy(const Bonds& B, int b);
 
 // Ductility mu = delta_max / delta_t of the softening law: 1 + k1 / k2.
-inline double bond_ductility(const BondParams& bp) { return 1.0 + 1.0 / bp.softening; }
+inline double bond_ductility(const BondParams& bp) {
+  return 1.0 + 1.0 / bp.softening;
+}
 
 // Damage for a largest stress ratio kappa (1 = onset): 0 below 1, 1 at kappa = mu. The
 // transmitted stress (1 - d) kappa sigma_c falls linearly from sigma_c to 0 (slope k2).

@@ -32,13 +32,12 @@ long long saturate(double v) {
 // flags (u8); broken (i32); damage, stress (float).
 double bytes_per_particle_state() { return 6 * kV + 3 * kD + kU8 + kI + 2 * kF; }
 
-// Bonds: i, j (i32); state, break_mode (u8); length0, radius, kn, ks, mn, kappa, energy0,
-// break_time (double); fs, ms, f_on_i, t_on_i, t_on_j (Vec3); damage, ratio (float).
-double bytes_per_bond_state() { return 2 * kI + 2 * kU8 + 8 * kD + 5 * kV + 2 * kF; }
+// Bonds: i, j, type (i32); state, break_mode (u8); length0, radius, kn, ks, mn, kappa,
+// energy0, break_time (double); fs, ms (Vec3); damage, ratio (float).
+double bytes_per_bond_state() { return 3 * kI + 2 * kU8 + 8 * kD + 2 * kV + 2 * kF; }
 
 double bytes_per_particle(const Params& p) {
   double b = bytes_per_particle_state();
-  b += kI;  // bond incidence start (n + 1); the init's fill array (n ints) is transient
   // PairList: start, incidence.start (i32), pos_at_build (Vec3); CellGrid: cell_of, count,
   // cell_items (i32) and cell_start (~ one cell per particle, i32).
   b += 2 * kI + kV + 4 * kI;
@@ -47,8 +46,9 @@ double bytes_per_particle(const Params& p) {
   return b;
 }
 
-// Bonds + bond incidence (item i32 and first u8, twice) + the BreakEvent reserved per bond.
-double bytes_per_bond() { return bytes_per_bond_state() + 2 * (kI + kU8) + static_cast<double>(sizeof(BreakEvent)); }
+// Bonds + the BreakEvent reserved per bond. (block_bonds' scratch is freed before the
+// first step: a copy of one array at a time and an int per bond.)
+double bytes_per_bond() { return bytes_per_bond_state() + static_cast<double>(sizeof(BreakEvent)); }
 
 // PairList: i, j (i32), shear, f_on_i, t_on_i, t_on_j (Vec3); its incidence item + first
 // (twice); CellGrid's new_i, new_j, new_shear of the next build.

@@ -8,12 +8,12 @@
 //
 // Bytes per item (64-bit build; measured with sizeof from the structs, see the .cpp):
 //   particle state (Particles)                           181 B
-//   bond incidence start + hull scratch (ship enabled)   4 + 81 B
+//   hull scratch (ship enabled)                           81 B
 //   contact search per particle (PairList, CellGrid)     48 B
 //   contact pairs: kPairsPerParticle = 13 per particle x 146 B per pair
-//   bond (Bonds 202 B, bond incidence 10 B, reserved BreakEvent 40 B)  252 B
-// so roughly 2.2 kB per particle plus 252 B per bond (3 bonds per particle): ~3 kB per
-// particle in all. The hull itself (per triangle) is not counted: at most 2e6 triangles.
+//   bond (Bonds 134 B, reserved BreakEvent 40 B)         174 B
+// so roughly 2.2 kB per particle plus 174 B per bond (3 bonds per particle): ~2.7 kB per
+// particle in all, most of it the contact-pair provision; a bonded sheet uses far less. The hull itself (per triangle) is not counted: at most 2e6 triangles.
 #pragma once
 #include <string>
 

@@ -82,7 +82,7 @@ void Simulation::save(ByteWriter& w) const {
   const Bonds& B = m.B;
   w.vec(B.i), w.vec(B.j), w.vec(B.state), w.vec(B.length0), w.vec(B.radius), w.vec(B.kn), w.vec(B.ks);
   w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage), w.vec(B.ratio);
-  w.vec(B.break_time), w.vec(B.break_mode), w.vec(B.f_on_i), w.vec(B.t_on_i), w.vec(B.t_on_j);
+  w.vec(B.break_time), w.vec(B.break_mode);
   const PairList& L = m.pairs;
   w.vec(L.i), w.vec(L.j), w.vec(L.shear), w.vec(L.f_on_i), w.vec(L.t_on_i), w.vec(L.t_on_j), w.vec(L.start);
   w.vec(L.incidence.start), w.vec(L.incidence.item), w.vec(L.incidence.first), w.vec(L.pos_at_build);
@@ -106,7 +106,7 @@ void Simulation::load(ByteReader& r) {
   Bonds& B = m.B;
   r.vec(B.i), r.vec(B.j), r.vec(B.state), r.vec(B.length0), r.vec(B.radius), r.vec(B.kn), r.vec(B.ks);
   r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage), r.vec(B.ratio);
-  r.vec(B.break_time), r.vec(B.break_mode), r.vec(B.f_on_i), r.vec(B.t_on_i), r.vec(B.t_on_j);
+  r.vec(B.break_time), r.vec(B.break_mode);
   if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
     throw CheckpointError("the checkpoint was written for a different scene (particle or bond counts differ)");
   PairList& L = m.pairs;

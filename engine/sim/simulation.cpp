@@ -33,13 +33,15 @@ ShipPose Simulation::Impl::pose(double time) const {
   return s;
 }
 
-Simulation::Simulation(const Params& params, const TriMesh* hull_mesh) : impl_(std::make_unique<Impl>()) {
+Simulation::Simulation(const Params& params, const TriMesh* hull_mesh)
+    : impl_(std::make_unique<Impl>()) {
   impl_->p = params;
   impl_->cover = build_ice_cover(impl_->p, impl_->P, impl_->B);
   impl_->init(hull_mesh);
 }
 
-Simulation::Simulation(const Params& params, const TriMesh* hull_mesh, Particles particles, Bonds bonds)
+Simulation::Simulation(const Params& params, const TriMesh* hull_mesh, Particles particles,
+                       Bonds bonds)
     : impl_(std::make_unique<Impl>()) {
   impl_->p = params;
   impl_->P = std::move(particles);
@@ -58,7 +60,8 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   m.use_water = m.p.water.enabled;
   m.use_boundary = m.p.boundary.enabled;
   m.use_hull = m.p.ship.enabled;
-  if (m.use_hull && !hull_mesh) throw std::runtime_error("ship.enabled is true but no hull mesh was given");
+  if (m.use_hull && !hull_mesh)
+    throw std::runtime_error("ship.enabled is true but no hull mesh was given");
 
   if (m.use_hull) {
     m.hull = make_hull_geometry(*hull_mesh, std::max(2.0 * m.cover.diameter, 0.5));
@@ -85,6 +88,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   const int n = m.P.size();
   if (n == 0) throw std::runtime_error("the scene has no particles");
   m.use_bonds = m.B.size() > 0;
+  block_bonds(m.B, n);  // from here on the bond indices are the sorted order's
   bond_types(m.P, m.B, m.p.bond);
   // Spheres that start overlapping push apart at once with K_n * overlap. If that is more
   // than the bond between them can carry, every bond breaks in the first steps and the
@@ -94,34 +98,16 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     for (int b = 0; b < m.B.size(); ++b) {
       const double overlap = m.P.radius[m.B.i[b]] + m.P.radius[m.B.j[b]] - m.B.length0[b];
       const double carry = m.p.bond.strength * kPi * m.B.radius[b] * m.B.radius[b];
-      if (overlap > 0 && m.p.contact.kn * overlap > carry && overlap > worst) worst = overlap, allowed = carry / m.p.contact.kn;
+      if (overlap > 0 && m.p.contact.kn * overlap > carry && overlap > worst)
+        worst = overlap, allowed = carry / m.p.contact.kn;
     }
     if (worst > 0)
-      throw std::runtime_error("bonded spheres overlap by " + std::to_string(worst) +
-                               " m at the start (ice.spacing_ratio = " + std::to_string(m.p.ice.spacing_ratio) +
-                               "): the contact force K_n * overlap exceeds the bond strength sigma_b A; the limit is an "
-                               "overlap of " + std::to_string(allowed) + " m (bond.strength * A / contact.kn)");
-  }
-
-  // Bond incidence, for the per-particle gather in a fixed order.
-  m.bond_inc.start.assign(n + 1, 0);
-  for (int b = 0; b < m.B.size(); ++b) {
-    m.bond_inc.start[m.B.i[b] + 1]++;
-    m.bond_inc.start[m.B.j[b] + 1]++;
-  }
-  for (int k = 0; k < n; ++k) m.bond_inc.start[k + 1] += m.bond_inc.start[k];
-  m.bond_inc.item.resize(2 * m.B.size());
-  m.bond_inc.first.resize(2 * m.B.size());
-  {
-    std::vector<int> fill(n, 0);
-    for (int b = 0; b < m.B.size(); ++b) {
-      for (int end = 0; end < 2; ++end) {
-        const int q = end == 0 ? m.B.i[b] : m.B.j[b];
-        const int s = m.bond_inc.start[q] + fill[q]++;
-        m.bond_inc.item[s] = b;
-        m.bond_inc.first[s] = end == 0 ? 1 : 0;
-      }
-    }
+      throw std::runtime_error(
+          "bonded spheres overlap by " + std::to_string(worst) +
+          " m at the start (ice.spacing_ratio = " + std::to_string(m.p.ice.spacing_ratio) +
+          "): the contact force K_n * overlap exceeds the bond strength sigma_b A; the limit is an "
+          "overlap of " +
+          std::to_string(allowed) + " m (bond.strength * A / contact.kn)");
   }
 
   if (m.use_hull) {
@@ -148,11 +134,11 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   m.limit = stable_step(m.P, m.B, m.p, m.use_hull);
   if (m.p.run.dt > 0) {
     if (m.p.run.dt > m.limit.limit && !m.p.run.unprotected)
-      throw std::runtime_error("key 'run.dt' = " + std::to_string(m.p.run.dt) +
-                               " s is above the stable limit " + std::to_string(m.limit.limit) +
-                               " s (bonds " + std::to_string(m.limit.bond_limit) + " s, contacts " +
-                               std::to_string(m.limit.contact_limit) + " s, damping factor " +
-                               std::to_string(m.limit.damping_factor) + "); use run.dt <= the limit or 0 for automatic");
+      throw std::runtime_error(
+          "key 'run.dt' = " + std::to_string(m.p.run.dt) + " s is above the stable limit " +
+          std::to_string(m.limit.limit) + " s (bonds " + std::to_string(m.limit.bond_limit) +
+          " s, contacts " + std::to_string(m.limit.contact_limit) + " s, damping factor " +
+          std::to_string(m.limit.damping_factor) + "); use run.dt <= the limit or 0 for automatic");
     m.dt = m.p.run.dt;
   } else {
     m.dt = m.p.run.dt_safety * m.limit.limit;
@@ -179,6 +165,17 @@ void Simulation::Impl::compute_forces() {
   const int n = P.size();
   const double g = p.run.gravity;
   double diss = 0;
+  {
+    // Every particle's force starts with its weight; bonds, then contacts, add to it in an
+    // order fixed by the bond blocks and the pair incidence: the result does not depend on
+    // the number of threads.
+    ScopedTimer timer(timers, Part::kIntegrate);
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      P.force[i] = Vec3{0, 0, -P.mass[i] * g};
+      P.torque[i] = Vec3{};
+    }
+  }
   if (use_bonds) {
     ScopedTimer timer(timers, Part::kBonds);
     const BondStepResult r = bond_forces(P, B, p.bond, dt, t);
@@ -203,27 +200,17 @@ void Simulation::Impl::compute_forces() {
     const ContactStepResult r = contact_forces(P, pairs, p.contact, dt);
     diss += r.dissipated;
     contact_elastic = r.elastic;
-  }
-  {
-    // Gather bond and contact forces per particle in a fixed order: the result does not
-    // depend on the number of threads.
-    ScopedTimer timer(timers, Part::kIntegrate);
-    const bool gb = use_bonds, gc = use_contacts;
+    // Gather the pairs' forces per particle, in incidence order.
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      Vec3 f{0, 0, -P.mass[i] * g}, tq{};
-      if (gb)
-        for (int e = bond_inc.start[i]; e < bond_inc.start[i + 1]; ++e) {
-          const int b = bond_inc.item[e];
-          if (bond_inc.first[e]) f += B.f_on_i[b], tq += B.t_on_i[b];
-          else f -= B.f_on_i[b], tq += B.t_on_j[b];
-        }
-      if (gc)
-        for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
-          const int q = pairs.incidence.item[e];
-          if (pairs.incidence.first[e]) f += pairs.f_on_i[q], tq += pairs.t_on_i[q];
-          else f -= pairs.f_on_i[q], tq += pairs.t_on_j[q];
-        }
+      Vec3 f = P.force[i], tq = P.torque[i];
+      for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
+        const int q = pairs.incidence.item[e];
+        if (pairs.incidence.first[e])
+          f += pairs.f_on_i[q], tq += pairs.t_on_i[q];
+        else
+          f -= pairs.f_on_i[q], tq += pairs.t_on_j[q];
+      }
       P.force[i] = f;
       P.torque[i] = tq;
     }
@@ -241,7 +228,8 @@ void Simulation::Impl::compute_forces() {
   if (use_hull) {
     ScopedTimer timer(timers, Part::kHull);
     const ShipPose sp = pose(t);
-    const HullStepResult r = hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs);
+    const HullStepResult r =
+        hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs);
     hull_work += r.work;
     diss += r.dissipated;
     wall_elastic = r.elastic;
@@ -288,43 +276,97 @@ void Simulation::step() {
   m.kick(0.5 * m.dt);
 }
 
-double Simulation::time() const { return impl_->t; }
-double Simulation::dt() const { return impl_->dt; }
-long long Simulation::steps() const { return impl_->steps; }
-const StepLimit& Simulation::step_limit() const { return impl_->limit; }
-const HullLoad& Simulation::hull_load() const { return impl_->load; }
-int Simulation::removed_at_start() const { return impl_->removed_at_start; }
-int Simulation::bonds_total() const { return impl_->B.size(); }
-int Simulation::bonds_broken() const { return impl_->broken; }
+double Simulation::time() const {
+  return impl_->t;
+}
+double Simulation::dt() const {
+  return impl_->dt;
+}
+long long Simulation::steps() const {
+  return impl_->steps;
+}
+const StepLimit& Simulation::step_limit() const {
+  return impl_->limit;
+}
+const HullLoad& Simulation::hull_load() const {
+  return impl_->load;
+}
+int Simulation::removed_at_start() const {
+  return impl_->removed_at_start;
+}
+int Simulation::bonds_total() const {
+  return impl_->B.size();
+}
+int Simulation::bonds_broken() const {
+  return impl_->broken;
+}
 int Simulation::bonds_softening() const {
   int s = 0;
   for (auto st : impl_->B.state) s += st == kSoftening;
   return s;
 }
-const std::vector<BreakEvent>& Simulation::breaks() const { return impl_->breaks; }
-const Particles& Simulation::particles() const { return impl_->P; }
-const Bonds& Simulation::bonds() const { return impl_->B; }
-const Params& Simulation::params() const { return impl_->p; }
-const StepTimers& Simulation::timers() const { return impl_->timers; }
-double Simulation::particle_diameter() const { return impl_->cover.diameter; }
-int Simulation::layers() const { return impl_->cover.layers; }
-const TriMesh& Simulation::hull_mesh() const { return impl_->hull.mesh; }
-const std::vector<double>& Simulation::triangle_area() const { return impl_->hull.area; }
-const std::vector<double>& Simulation::triangle_pressure() const { return impl_->tri_pressure; }
-const std::vector<double>& Simulation::triangle_pressure_sum() const { return impl_->tri_sum; }
-const std::vector<double>& Simulation::triangle_pressure_peak() const { return impl_->tri_peak; }
-long long Simulation::triangle_stat_steps() const { return impl_->tri_steps; }
+const std::vector<BreakEvent>& Simulation::breaks() const {
+  return impl_->breaks;
+}
+const Particles& Simulation::particles() const {
+  return impl_->P;
+}
+const Bonds& Simulation::bonds() const {
+  return impl_->B;
+}
+const Params& Simulation::params() const {
+  return impl_->p;
+}
+const StepTimers& Simulation::timers() const {
+  return impl_->timers;
+}
+double Simulation::particle_diameter() const {
+  return impl_->cover.diameter;
+}
+int Simulation::layers() const {
+  return impl_->cover.layers;
+}
+const TriMesh& Simulation::hull_mesh() const {
+  return impl_->hull.mesh;
+}
+const std::vector<double>& Simulation::triangle_area() const {
+  return impl_->hull.area;
+}
+const std::vector<double>& Simulation::triangle_pressure() const {
+  return impl_->tri_pressure;
+}
+const std::vector<double>& Simulation::triangle_pressure_sum() const {
+  return impl_->tri_sum;
+}
+const std::vector<double>& Simulation::triangle_pressure_peak() const {
+  return impl_->tri_peak;
+}
+long long Simulation::triangle_stat_steps() const {
+  return impl_->tri_steps;
+}
 void Simulation::reset_triangle_stats() {
   std::fill(impl_->tri_sum.begin(), impl_->tri_sum.end(), 0.0);
   std::fill(impl_->tri_peak.begin(), impl_->tri_peak.end(), 0.0);
   impl_->tri_steps = 0;
 }
-Vec3 Simulation::ship_position(double t) const { return impl_->pose(t).position; }
-double Simulation::ship_heading(double t) const { return impl_->pose(t).heading; }
-double Simulation::stem_travel(double t) const { return impl_->p.ship.speed * t - impl_->p.ship.start_gap; }
-double Simulation::bow_length() const { return impl_->bow_len; }
-double Simulation::ice_length() const { return impl_->cover.nx * impl_->cover.diameter; }
-double Simulation::waterline_stem_x() const { return impl_->stem_x; }
+Vec3 Simulation::ship_position(double t) const {
+  return impl_->pose(t).position;
+}
+double Simulation::ship_heading(double t) const {
+  return impl_->pose(t).heading;
+}
+double Simulation::stem_travel(double t) const {
+  return impl_->p.ship.speed * t - impl_->p.ship.start_gap;
+}
+double Simulation::bow_length() const {
+  return impl_->bow_len;
+}
+double Simulation::ice_length() const {
+  return impl_->cover.nx * impl_->cover.diameter;
+}
+double Simulation::waterline_stem_x() const {
+  return impl_->stem_x;
+}
 
 Energy Simulation::energy() const {
   const Impl& m = *impl_;
@@ -334,7 +376,8 @@ Energy Simulation::energy() const {
   for (int i = 0; i < n; ++i) {
     e.kinetic += 0.5 * m.P.mass[i] * norm2(m.P.vel[i]) + 0.5 * m.P.inertia[i] * norm2(m.P.omega[i]);
     e.gravity += m.P.mass[i] * g * (m.P.pos[i].z - lvl);
-    if (m.use_water) e.buoyancy += m.p.water.density * g * buoyancy_potential(m.P.radius[i], m.P.pos[i].z - lvl);
+    if (m.use_water)
+      e.buoyancy += m.p.water.density * g * buoyancy_potential(m.P.radius[i], m.P.pos[i].z - lvl);
   }
   for (int b = 0; b < m.B.size(); ++b) {
     if (m.B.state[b] == kBroken) continue;
@@ -355,14 +398,17 @@ bool Simulation::diverged(std::string* why) const {
   const double vmax2 = m.p.run.speed_limit * m.p.run.speed_limit;
   for (int i = 0; i < m.P.size(); ++i) {
     if (!finite(m.P.pos[i]) || !finite(m.P.vel[i]) || !finite(m.P.omega[i])) {
-      if (why) *why = "particle " + std::to_string(i) + " has a non-finite position or velocity at t = " + std::to_string(m.t) + " s";
+      if (why)
+        *why = "particle " + std::to_string(i) +
+               " has a non-finite position or velocity at t = " + std::to_string(m.t) + " s";
       return true;
     }
     if (norm2(m.P.vel[i]) > vmax2) {
       if (why)
         *why = "particle " + std::to_string(i) + " moves at " + std::to_string(norm(m.P.vel[i])) +
-               " m/s, above run.speed_limit = " + std::to_string(m.p.run.speed_limit) + " m/s, at t = " +
-               std::to_string(m.t) + " s (the energy is exploding; lower run.dt or run.dt_safety)";
+               " m/s, above run.speed_limit = " + std::to_string(m.p.run.speed_limit) +
+               " m/s, at t = " + std::to_string(m.t) +
+               " s (the energy is exploding; lower run.dt or run.dt_safety)";
       return true;
     }
   }
@@ -403,7 +449,8 @@ StateView Simulation::view() {
     const int nt = m.hull.mesh.size();
     for (int t = 0; t < nt; ++t)
       for (int k = 0; k < 3; ++k)
-        m.hull_world[3 * t + k] = sp.position + rotate_z(m.hull.mesh.vertices[m.hull.mesh.tris[t][k]], sp.heading);
+        m.hull_world[3 * t + k] =
+            sp.position + rotate_z(m.hull.mesh.vertices[m.hull.mesh.tris[t][k]], sp.heading);
     v.n_triangles = nt;
     v.hull_vertices = m.hull_world.data();
     v.triangle_pressure = m.tri_pressure.data();

@@ -16,7 +16,6 @@ struct Simulation::Impl {
   Params p;
   Particles P;
   Bonds B;
-  Incidence bond_inc;     // bonds of each particle, in bond order
   PairList pairs;
   CellGrid grid;
   IceCover cover;
