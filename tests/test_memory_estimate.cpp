@@ -22,16 +22,18 @@ double bytes_of(const std::vector<T>& v) {
 }
 
 double particle_bytes(const Particles& P) {
-  return bytes_of(P.pos) + bytes_of(P.vel) + bytes_of(P.omega) + bytes_of(P.force) + bytes_of(P.torque) +
-         bytes_of(P.radius) + bytes_of(P.mass) + bytes_of(P.inertia) + bytes_of(P.anchor) + bytes_of(P.flags) +
-         bytes_of(P.broken) + bytes_of(P.damage) + bytes_of(P.stress);
+  return bytes_of(P.pos) + bytes_of(P.vel) + bytes_of(P.omega) + bytes_of(P.force) +
+         bytes_of(P.torque) + bytes_of(P.radius) + bytes_of(P.mass) + bytes_of(P.inertia) +
+         bytes_of(P.anchor) + bytes_of(P.flags) + bytes_of(P.broken) + bytes_of(P.damage) +
+         bytes_of(P.stress);
 }
 
+// The bonds as they stay while the simulation runs (without the creation parameters
+// length0, radius, kn and ks, which it releases once B.types holds them).
 double bond_bytes(const Bonds& B) {
-  return bytes_of(B.i) + bytes_of(B.j) + bytes_of(B.type) + bytes_of(B.state) + bytes_of(B.length0) + bytes_of(B.radius) +
-         bytes_of(B.kn) + bytes_of(B.ks) + bytes_of(B.fs) + bytes_of(B.mn) + bytes_of(B.ms) + bytes_of(B.kappa) +
-         bytes_of(B.energy0) + bytes_of(B.damage) + bytes_of(B.ratio) + bytes_of(B.break_time) +
-         bytes_of(B.break_mode);
+  return bytes_of(B.i) + bytes_of(B.j) + bytes_of(B.type) + bytes_of(B.state) + bytes_of(B.fs) +
+         bytes_of(B.mn) + bytes_of(B.ms) + bytes_of(B.kappa) + bytes_of(B.energy0) +
+         bytes_of(B.damage) + bytes_of(B.ratio) + bytes_of(B.break_time) + bytes_of(B.break_mode);
 }
 
 // Resident set size of this process (bytes), from /proc/self/status.
@@ -63,8 +65,8 @@ void expect_counts_match(const Params& p) {
 TEST(MemoryEstimate, PerItemBytesAreTheDocumentedOnes) {
   // The numbers in memory_estimate.h's comment (64-bit build).
   EXPECT_EQ(bytes_per_particle_state(), 181);
-  EXPECT_EQ(bytes_per_bond_state(), 134);
-  EXPECT_EQ(bytes_per_bond(), 174);
+  EXPECT_EQ(bytes_per_bond_state(), 102);
+  EXPECT_EQ(bytes_per_bond(), 142);
   EXPECT_EQ(bytes_per_pair(), 146);
   Params p;
   EXPECT_EQ(bytes_per_particle(p), 181 + 48 + 81);
@@ -80,10 +82,12 @@ TEST(MemoryEstimate, CountsEqualBuildIceCoverForTheDefaultScene) {
 
 TEST(MemoryEstimate, CountsEqualBuildIceCoverForSmallAndOddScenes) {
   Params p;
-  p.ice.length = 12, p.ice.width = 6, p.ice.thickness = 0.4, p.ice.particle_diameter = 0.2;  // quick.toml
+  p.ice.length = 12, p.ice.width = 6, p.ice.thickness = 0.4,
+  p.ice.particle_diameter = 0.2;  // quick.toml
   expect_counts_match(p);
   EXPECT_EQ(estimate_memory(p).particles, 3600);
-  p.ice.length = 7.3, p.ice.width = 2.9, p.ice.thickness = 0.55, p.ice.particle_diameter = 0.21;  // 3 layers
+  p.ice.length = 7.3, p.ice.width = 2.9, p.ice.thickness = 0.55,
+  p.ice.particle_diameter = 0.21;  // 3 layers
   expect_counts_match(p);
   p.ice.thickness = 0.1;  // thinner than one sphere: one layer of d = h
   expect_counts_match(p);
@@ -95,15 +99,17 @@ TEST(MemoryEstimate, CountsEqualBuildIceCoverForSmallAndOddScenes) {
   p.bond.strength = 0;  // zero strength: build_ice_cover makes no bonds
   expect_counts_match(p);
   p.bond.strength = 1e6;
-  p.ice.length = 0.9, p.ice.width = 0.3, p.ice.thickness = 0.3, p.ice.particle_diameter = 0.3;  // 3 x 1 x 1
+  p.ice.length = 0.9, p.ice.width = 0.3, p.ice.thickness = 0.3,
+  p.ice.particle_diameter = 0.3;  // 3 x 1 x 1
   expect_counts_match(p);
   EXPECT_EQ(estimate_memory(p).bonds, 2);
 }
 
 TEST(MemoryEstimate, ExplicitLayersOverrideTheDiameterInTheLatticeAndTheEstimate) {
   Params p;
-  p.ice.length = 12, p.ice.width = 6, p.ice.thickness = 0.9, p.ice.particle_diameter = 0.3;  // would be 3 layers
-  p.ice.layers = 1;  // one layer of 0.9 m spheres instead
+  p.ice.length = 12, p.ice.width = 6, p.ice.thickness = 0.9,
+  p.ice.particle_diameter = 0.3;  // would be 3 layers
+  p.ice.layers = 1;               // one layer of 0.9 m spheres instead
   expect_counts_match(p);
   EXPECT_EQ(estimate_memory(p).layers, 1);
   EXPECT_DOUBLE_EQ(estimate_memory(p).diameter, 0.9);
@@ -162,7 +168,8 @@ TEST(MemoryEstimate, AnAbsurdSceneIsRefusedInstantlyNamingTheEstimate) {
   const double avail = available_memory_bytes();
   EXPECT_GT(avail, 0);
   EXPECT_FALSE(check_memory(p, avail).empty());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(seconds, 0.5);
 }
 

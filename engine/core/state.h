@@ -62,6 +62,8 @@ struct BondType {
 struct Bonds {
   std::vector<int32_t> i, j;      // particle indices                              nb
   std::vector<uint8_t> state;     // BondState                                     nb
+  // Creation parameters: bond_types folds them into `types`, and the Simulation then
+  // releases them (empty while it runs; read B.types[B.type[b]] instead).
   std::vector<double> length0;    // centre distance at creation (m)               nb
   std::vector<double> radius;     // bond radius R_bar = lambda min(ri, rj) (m)     nb
   std::vector<double> kn;         // normal stiffness k_n_bar (Pa/m)               nb

@@ -39,12 +39,11 @@ struct Turn {
 
 double bond_energy(const Bonds& B, int b) {
   if (B.state[b] == kBroken) return 0;
-  const double R = B.radius[b], A = kPi * R * R, I = 0.25 * kPi * R * R * R * R, J = 2 * I;
-  const double kn = B.kn[b], ks = B.ks[b];
   // The normal force is not stored: it is k_n A (L - L0), so this energy needs positions;
   // the simulation adds the normal part itself. Here: shear, twist and bending.
-  const double e = norm2(B.fs[b]) / (2 * ks * A) + B.mn[b] * B.mn[b] / (2 * ks * J) +
-                   norm2(B.ms[b]) / (2 * kn * I);
+  const BondType& T = B.types[B.type[b]];
+  const double e = norm2(B.fs[b]) * T.half_inv[1] + B.mn[b] * B.mn[b] * T.half_inv[2] +
+                   norm2(B.ms[b]) * T.half_inv[3];
   return (1.0 - B.damage[b]) * e;
 }
 

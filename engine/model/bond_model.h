@@ -29,11 +29,13 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
 constexpr int kBondBlocks = 64;
 void block_bonds(Bonds& B, int n);
 
-// Fills B.type and B.types from each bond's geometry, stiffness and end masses. Call once
-// the bonds are made (Simulation does).
+// Fills B.type and B.types from each bond's geometry, stiffness and end masses (its
+// creation parameters length0, radius, kn, ks, which the Simulation then releases). Call
+// once the bonds are made (Simulation does).
 void bond_types(const Particles& P, Bonds& B, const BondParams& bp);
 
-// Elastic energy stored in one bond (J), damage included.
+// Elastic energy stored in one bond's shear, twist and bending (J), damage included. Needs
+// B.types (bond_types).
 double bond_energy(const Bonds& B, int b);
 
 // Ductility mu = delta_max / delta_t of the softening law: 1 + k1 / k2.

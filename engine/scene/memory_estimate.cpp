@@ -30,11 +30,16 @@ long long saturate(double v) {
 
 // Particles: pos, vel, omega, force, torque, anchor (Vec3); radius, mass, inertia (double);
 // flags (u8); broken (i32); damage, stress (float).
-double bytes_per_particle_state() { return 6 * kV + 3 * kD + kU8 + kI + 2 * kF; }
+double bytes_per_particle_state() {
+  return 6 * kV + 3 * kD + kU8 + kI + 2 * kF;
+}
 
-// Bonds: i, j, type (i32); state, break_mode (u8); length0, radius, kn, ks, mn, kappa,
-// energy0, break_time (double); fs, ms (Vec3); damage, ratio (float).
-double bytes_per_bond_state() { return 3 * kI + 2 * kU8 + 8 * kD + 2 * kV + 2 * kF; }
+// Bonds while the simulation runs: i, j, type (i32); state, break_mode (u8); mn, kappa,
+// energy0, break_time (double); fs, ms (Vec3); damage, ratio (float). The creation
+// parameters (length0, radius, kn, ks: 32 B) are released before the contact pairs exist.
+double bytes_per_bond_state() {
+  return 3 * kI + 2 * kU8 + 4 * kD + 2 * kV + 2 * kF;
+}
 
 double bytes_per_particle(const Params& p) {
   double b = bytes_per_particle_state();
@@ -48,11 +53,15 @@ double bytes_per_particle(const Params& p) {
 
 // Bonds + the BreakEvent reserved per bond. (block_bonds' scratch is freed before the
 // first step: a copy of one array at a time and an int per bond.)
-double bytes_per_bond() { return bytes_per_bond_state() + static_cast<double>(sizeof(BreakEvent)); }
+double bytes_per_bond() {
+  return bytes_per_bond_state() + static_cast<double>(sizeof(BreakEvent));
+}
 
 // PairList: i, j (i32), shear, f_on_i, t_on_i, t_on_j (Vec3); its incidence item + first
 // (twice); CellGrid's new_i, new_j, new_shear of the next build.
-double bytes_per_pair() { return 2 * kI + 4 * kV + 2 * (kI + kU8) + 2 * kI + kV; }
+double bytes_per_pair() {
+  return 2 * kI + 4 * kV + 2 * (kI + kU8) + 2 * kI + kV;
+}
 
 MemoryEstimate estimate_memory(const Params& p) {
   MemoryEstimate e;
@@ -68,8 +77,7 @@ MemoryEstimate estimate_memory(const Params& p) {
   const double n = e.nx * e.ny * L;
   const bool bonded = p.bond.enabled && p.bond.strength > 0 && p.bond.shear_strength > 0;
   double nb = 0;
-  if (bonded && n > 0)
-    nb = (e.nx - 1) * e.ny * L + e.nx * (e.ny - 1) * L + e.nx * e.ny * (L - 1);
+  if (bonded && n > 0) nb = (e.nx - 1) * e.ny * L + e.nx * (e.ny - 1) * L + e.nx * e.ny * (L - 1);
   e.particles = saturate(n);
   e.bonds = saturate(nb);
   const double np = p.contact.enabled ? kPairsPerParticle * n : 0;
@@ -132,13 +140,14 @@ std::string check_memory(const Params& p, double available_bytes) {
   const MemoryEstimate e = estimate_memory(p);
   if (e.bytes <= available_bytes) return "";
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "ice cover of %.3g particles (%.6g x %.6g x %d layers of d = %.4g m) and %.3g bonds "
-                "needs an estimated %s; this machine has %s available "
-                "(make ice.length / ice.width smaller or ice.particle_diameter larger)",
-                static_cast<double>(e.particles), e.nx, e.ny, e.layers, e.diameter,
-                static_cast<double>(e.bonds), format_bytes(e.bytes).c_str(),
-                format_bytes(available_bytes).c_str());
+  std::snprintf(
+      buf, sizeof buf,
+      "ice cover of %.3g particles (%.6g x %.6g x %d layers of d = %.4g m) and %.3g bonds "
+      "needs an estimated %s; this machine has %s available "
+      "(make ice.length / ice.width smaller or ice.particle_diameter larger)",
+      static_cast<double>(e.particles), e.nx, e.ny, e.layers, e.diameter,
+      static_cast<double>(e.bonds), format_bytes(e.bytes).c_str(),
+      format_bytes(available_bytes).c_str());
   return buf;
 }
 

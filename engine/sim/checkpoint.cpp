@@ -80,7 +80,7 @@ void Simulation::save(ByteWriter& w) const {
   w.vec(P.pos), w.vec(P.vel), w.vec(P.omega), w.vec(P.force), w.vec(P.torque), w.vec(P.radius);
   w.vec(P.mass), w.vec(P.inertia), w.vec(P.anchor), w.vec(P.flags), w.vec(P.broken);
   const Bonds& B = m.B;
-  w.vec(B.i), w.vec(B.j), w.vec(B.state), w.vec(B.length0), w.vec(B.radius), w.vec(B.kn), w.vec(B.ks);
+  w.vec(B.i), w.vec(B.j), w.vec(B.state);
   w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage), w.vec(B.ratio);
   w.vec(B.break_time), w.vec(B.break_mode);
   const PairList& L = m.pairs;
@@ -104,7 +104,7 @@ void Simulation::load(ByteReader& r) {
   r.vec(P.pos), r.vec(P.vel), r.vec(P.omega), r.vec(P.force), r.vec(P.torque), r.vec(P.radius);
   r.vec(P.mass), r.vec(P.inertia), r.vec(P.anchor), r.vec(P.flags), r.vec(P.broken);
   Bonds& B = m.B;
-  r.vec(B.i), r.vec(B.j), r.vec(B.state), r.vec(B.length0), r.vec(B.radius), r.vec(B.kn), r.vec(B.ks);
+  r.vec(B.i), r.vec(B.j), r.vec(B.state);
   r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage), r.vec(B.ratio);
   r.vec(B.break_time), r.vec(B.break_mode);
   if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)

@@ -132,6 +132,11 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 
   // Time step: the stated limit, and the step used.
   m.limit = stable_step(m.P, m.B, m.p, m.use_hull);
+  // The bonds' creation parameters live on in B.types now: release them (32 B per bond).
+  std::vector<double>().swap(m.B.length0);
+  std::vector<double>().swap(m.B.radius);
+  std::vector<double>().swap(m.B.kn);
+  std::vector<double>().swap(m.B.ks);
   if (m.p.run.dt > 0) {
     if (m.p.run.dt > m.limit.limit && !m.p.run.unprotected)
       throw std::runtime_error(
@@ -381,9 +386,9 @@ Energy Simulation::energy() const {
   }
   for (int b = 0; b < m.B.size(); ++b) {
     if (m.B.state[b] == kBroken) continue;
-    const double R = m.B.radius[b], A = kPi * R * R;
-    const double un = norm(m.P.pos[m.B.j[b]] - m.P.pos[m.B.i[b]]) - m.B.length0[b];
-    e.bond_elastic += bond_energy(m.B, b) + (1.0 - m.B.damage[b]) * 0.5 * m.B.kn[b] * A * un * un;
+    const BondType& T = m.B.types[m.B.type[b]];
+    const double un = norm(m.P.pos[m.B.j[b]] - m.P.pos[m.B.i[b]]) - T.length0;
+    e.bond_elastic += bond_energy(m.B, b) + (1.0 - m.B.damage[b]) * 0.5 * T.kn_a * un * un;
   }
   e.contact_elastic = m.contact_elastic + m.wall_elastic;
   e.boundary_elastic = m.boundary_elastic;
