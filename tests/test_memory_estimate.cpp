@@ -67,7 +67,7 @@ TEST(MemoryEstimate, PerItemBytesAreTheDocumentedOnes) {
   EXPECT_EQ(bytes_per_particle_state(), 181);
   EXPECT_EQ(bytes_per_bond_state(), 102);
   EXPECT_EQ(bytes_per_bond(), 142);
-  EXPECT_EQ(bytes_per_pair(), 146);
+  EXPECT_EQ(bytes_per_pair(), 122);
   Params p;
   EXPECT_EQ(bytes_per_particle(p), 181 + 48 + 81);
   p.ship.enabled = false;

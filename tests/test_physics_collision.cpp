@@ -58,7 +58,9 @@ struct OneThread {
   ~OneThread() { omp_set_num_threads(saved); }
 };
 
-double sphere_mass(double r) { return kRho * 4.0 / 3.0 * kPi * r * r * r; }
+double sphere_mass(double r) {
+  return kRho * 4.0 / 3.0 * kPi * r * r * r;
+}
 
 struct Collision {
   double restitution = 0;  // -(v_rel.n) after / before
@@ -68,8 +70,8 @@ struct Collision {
 };
 
 // Runs one head-on collision of spheres of radii r1, r2 with relative speed v0.
-Collision collide(double e, double dt, bool clamp, double r1 = 0.15, double r2 = 0.15, double v0 = 1.0,
-                  double phase = 0.0) {
+Collision collide(double e, double dt, bool clamp, double r1 = 0.15, double r2 = 0.15,
+                  double v0 = 1.0, double phase = 0.0) {
   Params p = contacts_only();
   p.contact.restitution = e;
   p.contact.clamp_normal = clamp;
@@ -184,13 +186,17 @@ TEST(PhysicsCollision, HeadOnRestitutionAndDurationMatchLinearSpringDashpot) {
         const Collision c = collide(e, dt, false, 0.15, 0.15, 1.0, ph / 8.0);
         ASSERT_TRUE(c.separated) << "e = " << e << ", dt = " << dt;
         ASSERT_LT(dt, c.limit) << "the test must run below the engine's stated limit";
-        EXPECT_NEAR(c.restitution, e, 0.01 * e) << "e = " << e << ", dt = " << dt << ", phase " << ph;
-        EXPECT_NEAR(c.duration, tc, 0.02 * tc) << "e = " << e << ", dt = " << dt << ", phase " << ph;
+        EXPECT_NEAR(c.restitution, e, 0.01 * e)
+            << "e = " << e << ", dt = " << dt << ", phase " << ph;
+        EXPECT_NEAR(c.duration, tc, 0.02 * tc)
+            << "e = " << e << ", dt = " << dt << ", phase " << ph;
         worst_e[k] = std::max(worst_e[k], std::abs(c.restitution / e - 1));
         worst_t[k] = std::max(worst_t[k], std::abs(c.duration / tc - 1));
       }
-      std::printf("  e = %.1f dt = %.0e s: worst restitution error %.3f %%, worst t_c error %.3f %% (t_c = %.4f ms)\n",
-                  e, dt, 100 * worst_e[k], 100 * worst_t[k], 1e3 * tc);
+      std::printf(
+          "  e = %.1f dt = %.0e s: worst restitution error %.3f %%, worst t_c error %.3f %% (t_c = "
+          "%.4f ms)\n",
+          e, dt, 100 * worst_e[k], 100 * worst_t[k], 1e3 * tc);
       ++k;
     }
     // Convergence: halving the step must not make the worst error larger (it falls about
@@ -210,11 +216,54 @@ TEST(PhysicsCollision, UnequalSpheresUseEffectiveMass) {
   for (double dt : {2e-6, 1e-6}) {
     const Collision c = collide(e, dt, false, 0.15, 0.10);
     ASSERT_TRUE(c.separated);
-    std::printf("  r = 0.15/0.10 m dt = %.1e s: restitution %.5f, t_c %.5f ms vs %.5f ms\n", dt, c.restitution,
-                1e3 * c.duration, 1e3 * tc);
+    std::printf("  r = 0.15/0.10 m dt = %.1e s: restitution %.5f, t_c %.5f ms vs %.5f ms\n", dt,
+                c.restitution, 1e3 * c.duration, 1e3 * tc);
     EXPECT_NEAR(c.restitution, e, 0.01 * e);
     EXPECT_NEAR(c.duration, tc, 0.02 * tc);
   }
+}
+
+// A glancing, frictional hit of unequal spheres (r = 0.1 and 0.3 m, mu = 0.5) spins both.
+// Contact forces are equal and opposite and each torque is (its radius) n x F_t, so the
+// total angular momentum about the origin, sum m x x v + I omega, changes only at the rate
+// overlap x |F_t| (the two contact points sit one overlap apart): a part in 1e3 of the spin
+// gained here. The torque on the second sphere is made from the first's as t r_2 / r_1; a
+// wrong ratio (r_1 / r_2) would miss by about 90 % of the spin.
+TEST(PhysicsCollision, GlancingFrictionalHitOfUnequalSpheresKeepsAngularMomentum) {
+  const OneThread one;
+  Params p = contacts_only();
+  p.contact.friction = 0.5;
+  p.contact.restitution = 0.5;
+  p.run.dt = 1e-6;
+  const double r1 = 0.1, r2 = 0.3;
+  Particles P;
+  P.resize(2);
+  // Sphere 0 moves along +x at 1 m/s, 0.6 (r1 + r2) off sphere 1's centre: it hits 37 deg
+  // off the line of centres, 0.2 mm after the start.
+  const double y0 = 0.6 * (r1 + r2);
+  set_sphere(P, 0, {-std::sqrt(std::pow(r1 + r2 + 2e-4, 2) - y0 * y0), y0, 0}, r1, kRho);
+  set_sphere(P, 1, {0, 0, 0}, r2, kRho);
+  P.vel[0] = {1.0, 0, 0};
+  Simulation sim(p, nullptr, std::move(P), Bonds{});
+  auto ang = [&](double* spin) {
+    const Particles& q = sim.particles();
+    double L = 0;
+    *spin = 0;
+    for (int k = 0; k < 2; ++k) {
+      const double s = q.inertia[k] * q.omega[k].z;
+      L += q.mass[k] * (q.pos[k].x * q.vel[k].y - q.pos[k].y * q.vel[k].x) + s;
+      *spin += std::abs(s);
+    }
+    return L;
+  };
+  double spin0 = 0;
+  const double L0 = ang(&spin0);
+  for (int k = 0; k < 20000; ++k) sim.step();  // 20 ms: contact lasts about 1 ms
+  double spin = 0;
+  const double L = ang(&spin);
+  std::printf("  angular momentum %.6e -> %.6e kg m^2/s; spin gained %.4e\n", L0, L, spin);
+  ASSERT_GT(spin, 1e-3 * std::abs(L0)) << "friction should have spun the spheres";
+  EXPECT_NEAR(L, L0, 1e-3 * spin);
 }
 
 // A linear contact's restitution and duration do not depend on the impact speed (the ODE is
@@ -247,14 +296,18 @@ TEST(PhysicsCollision, ClampedNormalForceMatchesOdeReference) {
     EXPECT_GT(ref.restitution, e);
     for (double dt : {2e-6, 1e-6}) {
       for (int ph = 0; ph < 8; ph += 3) {
-      const Collision c = collide(e, dt, true, 0.15, 0.15, 1.0, ph / 8.0);
-      ASSERT_TRUE(c.separated);
-      std::printf("  clamped e = %.1f dt = %.0e s: restitution %.5f vs ODE %.5f (%+.3f %%), duration %.5f ms vs "
-                  "%.5f ms (%+.3f %%)\n",
-                  e, dt, c.restitution, ref.restitution, 100 * (c.restitution / ref.restitution - 1), 1e3 * c.duration,
-                  1e3 * ref.duration, 100 * (c.duration / ref.duration - 1));
-      EXPECT_NEAR(c.restitution, ref.restitution, 0.01 * ref.restitution) << "e = " << e << ", dt = " << dt;
-      EXPECT_NEAR(c.duration, ref.duration, 0.02 * ref.duration) << "e = " << e << ", dt = " << dt;
+        const Collision c = collide(e, dt, true, 0.15, 0.15, 1.0, ph / 8.0);
+        ASSERT_TRUE(c.separated);
+        std::printf(
+            "  clamped e = %.1f dt = %.0e s: restitution %.5f vs ODE %.5f (%+.3f %%), duration "
+            "%.5f ms vs "
+            "%.5f ms (%+.3f %%)\n",
+            e, dt, c.restitution, ref.restitution, 100 * (c.restitution / ref.restitution - 1),
+            1e3 * c.duration, 1e3 * ref.duration, 100 * (c.duration / ref.duration - 1));
+        EXPECT_NEAR(c.restitution, ref.restitution, 0.01 * ref.restitution)
+            << "e = " << e << ", dt = " << dt;
+        EXPECT_NEAR(c.duration, ref.duration, 0.02 * ref.duration)
+            << "e = " << e << ", dt = " << dt;
       }
     }
   }
@@ -264,20 +317,28 @@ TEST(PhysicsCollision, DISABLED_RestitutionErrorAgainstStep) {
   const OneThread one;
   const double kn = Params{}.contact.kn;
   for (bool clamp : {false, true})
-  for (double e : {0.1, 0.4, 0.9}) {
-    const double tc = contact_time(e, 0.15, 0.15, kn);
-    const OdeResult ref = clamped_reference(e, 0.5 * sphere_mass(0.15), kn);
-    const double er = clamp ? ref.restitution : e, et = clamp ? ref.duration : tc;
-    for (double dt : {1e-4, 4e-5, 2e-5, 1e-5, 5e-6, 2e-6, 1e-6, 5e-7}) {
-      double lo = 1, hi = -1, tlo = 1, thi = -1;
-      for (int k = 0; k < 16; ++k) {
-        const Collision c = collide(e, dt, clamp, 0.15, 0.15, 1.0, k / 16.0);
-        if (!c.separated) { std::printf("no sep\n"); continue; }
-        lo = std::min(lo, c.restitution / er - 1); hi = std::max(hi, c.restitution / er - 1);
-        tlo = std::min(tlo, c.duration / et - 1); thi = std::max(thi, c.duration / et - 1);
+    for (double e : {0.1, 0.4, 0.9}) {
+      const double tc = contact_time(e, 0.15, 0.15, kn);
+      const OdeResult ref = clamped_reference(e, 0.5 * sphere_mass(0.15), kn);
+      const double er = clamp ? ref.restitution : e, et = clamp ? ref.duration : tc;
+      for (double dt : {1e-4, 4e-5, 2e-5, 1e-5, 5e-6, 2e-6, 1e-6, 5e-7}) {
+        double lo = 1, hi = -1, tlo = 1, thi = -1;
+        for (int k = 0; k < 16; ++k) {
+          const Collision c = collide(e, dt, clamp, 0.15, 0.15, 1.0, k / 16.0);
+          if (!c.separated) {
+            std::printf("no sep\n");
+            continue;
+          }
+          lo = std::min(lo, c.restitution / er - 1);
+          hi = std::max(hi, c.restitution / er - 1);
+          tlo = std::min(tlo, c.duration / et - 1);
+          thi = std::max(thi, c.duration / et - 1);
+        }
+        std::printf(
+            "clamp %d e %.1f dt %.0e w0dt %.4f: e err [%+.3f, %+.3f] %%  tc err [%+.3f, %+.3f] "
+            "%%\n",
+            clamp, e, dt, dt * std::sqrt(kn / (0.5 * sphere_mass(0.15))), 100 * lo, 100 * hi,
+            100 * tlo, 100 * thi);
       }
-      std::printf("clamp %d e %.1f dt %.0e w0dt %.4f: e err [%+.3f, %+.3f] %%  tc err [%+.3f, %+.3f] %%\n", clamp, e, dt,
-                  dt * std::sqrt(kn / (0.5 * sphere_mass(0.15))), 100 * lo, 100 * hi, 100 * tlo, 100 * thi);
     }
-  }
 }

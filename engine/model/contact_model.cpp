@@ -4,7 +4,8 @@
 
 namespace icedem {
 
-ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp, double dt) {
+ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
+                                 double dt) {
   const int np = L.size();
   const double zeta = damping_ratio(cp.restitution);
   const double kn = cp.kn, ks = cp.ks_ratio * cp.kn;
@@ -18,16 +19,16 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     const double ri = P.radius[i], rj = P.radius[j], rsum = ri + rj;
     if (dist2 >= rsum * rsum || dist2 == 0) {
       L.shear[p] = Vec3{};
-      L.f_on_i[p] = L.t_on_i[p] = L.t_on_j[p] = Vec3{};
+      L.f_on_i[p] = L.t_on_i[p] = Vec3{};
       continue;
     }
     ++active;
     const double dist = std::sqrt(dist2);
-    const Vec3 n = d / dist;                 // from i to j
-    const double overlap = rsum - dist;      // x_n > 0
+    const Vec3 n = d / dist;             // from i to j
+    const double overlap = rsum - dist;  // x_n > 0
     // Relative velocity of j's surface against i's at the contact point.
     const Vec3 v = (P.vel[j] + cross(P.omega[j], n * -rj)) - (P.vel[i] + cross(P.omega[i], n * ri));
-    const double vn = dot(v, n);             // < 0 while approaching
+    const double vn = dot(v, n);  // < 0 while approaching
     const Vec3 vt = v - n * vn;
     const double m_eff = P.mass[i] * P.mass[j] / (P.mass[i] + P.mass[j]);
     const double cn = 2 * zeta * std::sqrt(m_eff * kn);  // eq. [5] with the effective mass
@@ -46,7 +47,7 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     }
     const double stored_before = 0.5 * ks * norm2(xs);
     xs += vt * dt;
-    Vec3 ft = xs * ks + vt * cs;             // on i, along j's motion relative to i
+    Vec3 ft = xs * ks + vt * cs;  // on i, along j's motion relative to i
     const double cap = cp.friction * std::abs(fn);
     const double ftl = norm(ft);
     if (ftl > cap) {
@@ -62,10 +63,10 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     }
     L.shear[p] = xs;
     elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(xs);
-    const Vec3 f = n * -fn + ft;             // on i
+    const Vec3 f = n * -fn + ft;  // on i
     L.f_on_i[p] = f;
+    // The torque on j, cross(-rj n, -ft), is this one times rj / ri: the gather makes it.
     L.t_on_i[p] = cross(n * ri, ft);
-    L.t_on_j[p] = cross(n * -rj, -ft);
   }
   return {dissipated, elastic, active};
 }

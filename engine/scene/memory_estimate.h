@@ -10,9 +10,9 @@
 //   particle state (Particles)                           181 B
 //   hull scratch (ship enabled)                           81 B
 //   contact search per particle (PairList, CellGrid)     48 B
-//   contact pairs: kPairsPerParticle = 13 per particle x 146 B per pair
+//   contact pairs: kPairsPerParticle = 13 per particle x 122 B per pair
 //   bond (Bonds 102 B, reserved BreakEvent 40 B)         142 B
-// so roughly 2.2 kB per particle plus 142 B per bond (3 bonds per particle): ~2.6 kB per
+// so roughly 1.9 kB per particle plus 142 B per bond (3 bonds per particle): ~2.3 kB per
 // particle in all, most of it the contact-pair provision; a bonded sheet uses far less. The hull itself (per triangle) is not counted: at most 2e6 triangles.
 #pragma once
 #include <string>

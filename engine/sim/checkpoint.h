@@ -15,7 +15,7 @@ struct CheckpointError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr uint32_t kCheckpointVersion = 3;
+constexpr uint32_t kCheckpointVersion = 4;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

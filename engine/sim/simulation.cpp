@@ -211,10 +211,14 @@ void Simulation::Impl::compute_forces() {
       Vec3 f = P.force[i], tq = P.torque[i];
       for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
         const int q = pairs.incidence.item[e];
-        if (pairs.incidence.first[e])
-          f += pairs.f_on_i[q], tq += pairs.t_on_i[q];
-        else
-          f -= pairs.f_on_i[q], tq += pairs.t_on_j[q];
+        if (pairs.incidence.first[e]) {
+          f += pairs.f_on_i[q];
+          tq += pairs.t_on_i[q];
+        } else {  // i is the pair's second sphere: torque t_on_i r_j / r_i (same lever, other
+                  // radius)
+          f -= pairs.f_on_i[q];
+          tq += pairs.t_on_i[q] * (P.radius[i] / P.radius[pairs.i[q]]);
+        }
       }
       P.force[i] = f;
       P.torque[i] = tq;
