@@ -8,7 +8,8 @@
 
 namespace icedem {
 
-Feature closest_point_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* out) {
+Feature closest_point_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                               Vec3* out) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return *out = a, Feature::kVertexA;
@@ -96,7 +97,8 @@ HullGeometry make_hull_geometry(const TriMesh& mesh, double cell) {
           lists[(x * H.dims[1] + y) * H.dims[2] + z].push_back(t);
   }
   H.cell_start.assign(ncell + 1, 0);
-  for (int c = 0; c < ncell; ++c) H.cell_start[c + 1] = H.cell_start[c] + static_cast<int>(lists[c].size());
+  for (int c = 0; c < ncell; ++c)
+    H.cell_start[c + 1] = H.cell_start[c] + static_cast<int>(lists[c].size());
   H.cell_tris.reserve(H.cell_start[ncell]);
   for (const auto& l : lists) H.cell_tris.insert(H.cell_tris.end(), l.begin(), l.end());
   return H;
@@ -119,9 +121,15 @@ Probe probe(const HullGeometry& H, int t, const Vec3& q) {
   return p;
 }
 
-bool is_edge(Feature f) { return f == Feature::kEdgeAB || f == Feature::kEdgeBC || f == Feature::kEdgeCA; }
-int edge_index(Feature f) { return f == Feature::kEdgeAB ? 0 : (f == Feature::kEdgeBC ? 1 : 2); }
-int vertex_index(Feature f) { return f == Feature::kVertexA ? 0 : (f == Feature::kVertexB ? 1 : 2); }
+bool is_edge(Feature f) {
+  return f == Feature::kEdgeAB || f == Feature::kEdgeBC || f == Feature::kEdgeCA;
+}
+int edge_index(Feature f) {
+  return f == Feature::kEdgeAB ? 0 : (f == Feature::kEdgeBC ? 1 : 2);
+}
+int vertex_index(Feature f) {
+  return f == Feature::kVertexA ? 0 : (f == Feature::kVertexB ? 1 : 2);
+}
 
 // Decides whether triangle t owns the contact with a sphere at q, so that a contact on an
 // edge or vertex shared by several triangles is counted once, and an edge or vertex inside
@@ -168,10 +176,14 @@ Vec3 to_ship(const ShipPose& pose, const Vec3& q) {
 
 bool inside_hull(const HullGeometry& H, const ShipPose& pose, const Vec3& qw) {
   const Vec3 q = to_ship(pose, qw);
-  if (q.x < H.lo.x || q.x > H.hi.x || q.y < H.lo.y || q.y > H.hi.y || q.z < H.lo.z || q.z > H.hi.z) return false;
-  const int cx = std::clamp(static_cast<int>(std::floor((q.x - H.lo.x) / H.cell)), 0, H.dims[0] - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor((q.y - H.lo.y) / H.cell)), 0, H.dims[1] - 1);
-  const int cz = std::clamp(static_cast<int>(std::floor((q.z - H.lo.z) / H.cell)), 0, H.dims[2] - 1);
+  if (q.x < H.lo.x || q.x > H.hi.x || q.y < H.lo.y || q.y > H.hi.y || q.z < H.lo.z || q.z > H.hi.z)
+    return false;
+  const int cx =
+      std::clamp(static_cast<int>(std::floor((q.x - H.lo.x) / H.cell)), 0, H.dims[0] - 1);
+  const int cy =
+      std::clamp(static_cast<int>(std::floor((q.y - H.lo.y) / H.cell)), 0, H.dims[1] - 1);
+  const int cz =
+      std::clamp(static_cast<int>(std::floor((q.z - H.lo.z) / H.cell)), 0, H.dims[2] - 1);
   std::vector<int32_t> seen;
   int crossings = 0;
   for (int z = cz; z < H.dims[2]; ++z) {
@@ -181,7 +193,8 @@ bool inside_hull(const HullGeometry& H, const ShipPose& pose, const Vec3& qw) {
       if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
       seen.push_back(t);
       const auto& tri = H.mesh.tris[t];
-      const Vec3 a = H.mesh.vertices[tri[0]], b = H.mesh.vertices[tri[1]], c = H.mesh.vertices[tri[2]];
+      const Vec3 a = H.mesh.vertices[tri[0]], b = H.mesh.vertices[tri[1]],
+                 c = H.mesh.vertices[tri[2]];
       // Barycentric test of (q.x, q.y) in the triangle's projection, half-open on edges so a
       // ray through a shared edge is counted once.
       const double d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
@@ -210,35 +223,46 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
       for (int t = 0; t < H.mesh.size() && !drop; ++t) {
         const auto& tri = H.mesh.tris[t];
         Vec3 p;
-        closest_point_triangle(q, H.mesh.vertices[tri[0]], H.mesh.vertices[tri[1]], H.mesh.vertices[tri[2]], &p);
+        closest_point_triangle(q, H.mesh.vertices[tri[0]], H.mesh.vertices[tri[1]],
+                               H.mesh.vertices[tri[2]], &p);
         drop = norm2(q - p) < r * r;
       }
     }
     if (!drop) new_index[k] = kept++;
   }
   if (kept == n) return 0;
-  Particles Q;
-  Q.resize(kept);
-  for (int k = 0; k < n; ++k) {
-    const int m = new_index[k];
-    if (m < 0) continue;
-    Q.pos[m] = P.pos[k], Q.vel[m] = P.vel[k], Q.omega[m] = P.omega[k], Q.radius[m] = P.radius[k];
-    Q.mass[m] = P.mass[k], Q.inertia[m] = P.inertia[k], Q.anchor[m] = P.anchor[k], Q.flags[m] = P.flags[k];
-  }
+  // Compact in place (new_index[k] <= k, so a forward pass never overwrites what it has yet
+  // to read), then trim each array: a copy of the whole state would double the memory a
+  // large cover needs at the start. Trimming reallocates one array at a time.
+  auto compact = [](auto& v, const std::vector<int32_t>& to, int count) {
+    for (size_t k = 0; k < to.size(); ++k)
+      if (to[k] >= 0) v[to[k]] = v[k];
+    v.resize(count);
+    v.shrink_to_fit();
+  };
+  compact(P.pos, new_index, kept), compact(P.vel, new_index, kept),
+      compact(P.omega, new_index, kept);
+  compact(P.force, new_index, kept), compact(P.torque, new_index, kept),
+      compact(P.radius, new_index, kept);
+  compact(P.mass, new_index, kept), compact(P.inertia, new_index, kept),
+      compact(P.anchor, new_index, kept);
+  compact(P.flags, new_index, kept), compact(P.broken, new_index, kept),
+      compact(P.damage, new_index, kept);
+  compact(P.stress, new_index, kept);
+  // A bond stays if both its spheres do; its ends are renumbered.
+  const int nb0 = B.size();
+  std::vector<int32_t> bond_to(nb0, -1);
   int nb = 0;
-  for (int b = 0; b < B.size(); ++b) nb += new_index[B.i[b]] >= 0 && new_index[B.j[b]] >= 0;
-  Bonds C;
-  C.resize(nb);
-  int c = 0;
-  for (int b = 0; b < B.size(); ++b) {
-    const int i = new_index[B.i[b]], j = new_index[B.j[b]];
-    if (i < 0 || j < 0) continue;
-    C.i[c] = i, C.j[c] = j, C.length0[c] = B.length0[b], C.radius[c] = B.radius[b], C.kn[c] = B.kn[b];
-    C.ks[c] = B.ks[b];
-    ++c;
-  }
-  P = std::move(Q);
-  B = std::move(C);
+  for (int b = 0; b < nb0; ++b)
+    if (new_index[B.i[b]] >= 0 && new_index[B.j[b]] >= 0) bond_to[b] = nb++;
+  for (int b = 0; b < nb0; ++b) B.i[b] = new_index[B.i[b]], B.j[b] = new_index[B.j[b]];
+  compact(B.i, bond_to, nb), compact(B.j, bond_to, nb), compact(B.state, bond_to, nb);
+  compact(B.length0, bond_to, nb), compact(B.radius, bond_to, nb), compact(B.kn, bond_to, nb);
+  compact(B.ks, bond_to, nb), compact(B.type, bond_to, nb), compact(B.fs, bond_to, nb),
+      compact(B.mn, bond_to, nb);
+  compact(B.ms, bond_to, nb), compact(B.kappa, bond_to, nb), compact(B.energy0, bond_to, nb);
+  compact(B.damage, bond_to, nb), compact(B.ratio, bond_to, nb), compact(B.break_time, bond_to, nb);
+  compact(B.break_mode, bond_to, nb);
   return n - kept;
 }
 
@@ -265,8 +289,10 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     int nc = 0;
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::clamp(static_cast<int>(std::floor((q[a] - r - H.lo[a]) / H.cell)), 0, H.dims[a] - 1);
-      hi[a] = std::clamp(static_cast<int>(std::floor((q[a] + r - H.lo[a]) / H.cell)), 0, H.dims[a] - 1);
+      lo[a] =
+          std::clamp(static_cast<int>(std::floor((q[a] - r - H.lo[a]) / H.cell)), 0, H.dims[a] - 1);
+      hi[a] =
+          std::clamp(static_cast<int>(std::floor((q[a] + r - H.lo[a]) / H.cell)), 0, H.dims[a] - 1);
     }
     for (int x = lo[0]; x <= hi[0]; ++x)
       for (int y = lo[1]; y <= hi[1]; ++y)
@@ -289,7 +315,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
       Vec3 nrm;
       double overlap;
       if (pr.feature == Feature::kFace) {
-        if (side <= -r) continue;             // centre deep inside: not a surface contact
+        if (side <= -r) continue;  // centre deep inside: not a surface contact
         nrm = H.normal[t];
         overlap = r - side;
       } else {
@@ -302,7 +328,8 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
       if (s.count[i] >= kMaxHullContacts) break;
       // World frame: contact normal (hull to sphere) and the hull's velocity at the point.
       const Vec3 nw{c * nrm.x - sn * nrm.y, sn * nrm.x + c * nrm.y, nrm.z};
-      const Vec3 pw_rel{c * pr.point.x - sn * pr.point.y, sn * pr.point.x + c * pr.point.y, pr.point.z};
+      const Vec3 pw_rel{c * pr.point.x - sn * pr.point.y, sn * pr.point.x + c * pr.point.y,
+                        pr.point.z};
       const Vec3 v_hull = pose.velocity + cross(Vec3{0, 0, pose.yaw_rate}, pw_rel);
       const Vec3 v_rel = P.vel[i] + cross(P.omega[i], nw * -r) - v_hull;
       const double vn = dot(v_rel, nw);
