@@ -228,7 +228,7 @@ TEST(PhysicsCollision, UnequalSpheresUseEffectiveMass) {
 // total angular momentum about the origin, sum m x x v + I omega, changes only at the rate
 // overlap x |F_t| (the two contact points sit one overlap apart): a part in 1e3 of the spin
 // gained here. The torque on the second sphere is made from the first's as t r_2 / r_1; a
-// wrong ratio (r_1 / r_2) would miss by about 90 % of the spin.
+// wrong ratio (r_1 / r_2) misses by 70 % of the spin this run makes (tried once: 0.227 kg m^2/s).
 TEST(PhysicsCollision, GlancingFrictionalHitOfUnequalSpheresKeepsAngularMomentum) {
   const OneThread one;
   Params p = contacts_only();
