@@ -81,7 +81,7 @@ TEST(BondBlocks, ShuffledBondsWithEndsEitherWayRoundAreSortedAndBlocked) {
   expect_valid_blocks(B);
 }
 
-TEST(BondBlocks, FewParticlesGiveOneBlockPerParticleAtMost) {
+TEST(BondBlocks, ABondGivenHigherParticleFirstIsTurnedRound) {
   Bonds B;
   B.resize(1);
   B.i[0] = 1, B.j[0] = 0;  // reversed ends

@@ -15,6 +15,7 @@
 // closest-point projection and the normalisation each cost a few ulps).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -34,13 +35,16 @@ namespace {
 
 constexpr double kR = 0.15, kDelta = 1e-3;
 
-Vec3 unit(const Vec3& v) { return v / norm(v); }
+Vec3 unit(const Vec3& v) {
+  return v / norm(v);
+}
 
 // The cube [-1, 1]^3 as 12 triangles; quads (a, b, c, d) counter-clockwise from outside,
 // split along a-c.
 TriMesh cube() {
   TriMesh m;
-  for (int k = 0; k < 8; ++k) m.vertices.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
   auto v = [](int x, int y, int z) { return (x > 0 ? 1 : 0) | (y > 0 ? 2 : 0) | (z > 0 ? 4 : 0); };
   const std::array<std::array<int, 4>, 6> quads = {{
       {v(-1, -1, 1), v(1, -1, 1), v(1, 1, 1), v(-1, 1, 1)},      // +z
@@ -58,8 +62,8 @@ TriMesh cube() {
 }
 
 struct Result {
-  Vec3 force;   // on the particle (N)
-  int count;    // hull contacts counted for it
+  Vec3 force;  // on the particle (N)
+  int count;   // hull contacts counted for it
   HullContactScratch s;
   HullStepResult r;
 };
@@ -87,8 +91,8 @@ void expect_force(const Result& res, const Vec3& n, double magnitude, const std:
   EXPECT_EQ(res.count, 1) << what << ": the contact must be counted exactly once";
   const Vec3 want = n * magnitude;
   EXPECT_LE(norm(res.force - want), 1e-9 * magnitude)
-      << what << ": force (" << res.force.x << ", " << res.force.y << ", " << res.force.z << ") want (" << want.x
-      << ", " << want.y << ", " << want.z << ")";
+      << what << ": force (" << res.force.x << ", " << res.force.y << ", " << res.force.z
+      << ") want (" << want.x << ", " << want.y << ", " << want.z << ")";
   // The hull feels the reaction, and the recorded normal force is the same magnitude.
   EXPECT_LE(norm(res.s.force[0] + res.force), 1e-9 * magnitude) << what;
   if (res.count >= 1) {
@@ -96,7 +100,8 @@ void expect_force(const Result& res, const Vec3& n, double magnitude, const std:
   }
 }
 
-const std::array<Vec3, 6> kFaceNormals = {{{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}}};
+const std::array<Vec3, 6> kFaceNormals = {
+    {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}}};
 
 }  // namespace
 
@@ -118,7 +123,9 @@ TEST(PhysicsHullContact, FaceContactPushesAlongFaceNormalWithKnOverlap) {
     const Vec3 w = cross(n, u);
     const Vec3 x = n * (1 + kR - kDelta) + u * 0.3 + w * 0.4;
     const Result res = touch(H, x);
-    expect_force(res, n, K * kDelta, "face " + std::to_string(n.x) + "," + std::to_string(n.y) + "," + std::to_string(n.z));
+    expect_force(
+        res, n, K * kDelta,
+        "face " + std::to_string(n.x) + "," + std::to_string(n.y) + "," + std::to_string(n.z));
     EXPECT_NEAR(res.r.elastic, 0.5 * K * kDelta * kDelta, 1e-9 * K * kDelta * kDelta);
     EXPECT_EQ(res.r.dissipated, 0.0);  // at rest: no damping, no friction
   }
@@ -133,11 +140,16 @@ TEST(PhysicsHullContact, CoplanarSplitGivesOneFaceForceNotAnExtraEdgeForce) {
   const double K = WallParams{}.kn;
   // Top face, diagonal y = x through (-1, -1) and (1, 1): on it, and 2 cm, 5 cm, 10 cm off
   // it on either side (all within r of it), and near the diagonal's ends away from corners.
-  for (const Vec3& p : std::vector<Vec3>{{0, 0, 0}, {0.02, -0.02, 0}, {-0.05, 0.05, 0}, {0.1, 0.0, 0},
-                                         {0.0, 0.1, 0}, {0.5, 0.5, 0}, {-0.6, -0.55, 0}}) {
+  for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
+                                         {0.02, -0.02, 0},
+                                         {-0.05, 0.05, 0},
+                                         {0.1, 0.0, 0},
+                                         {0.0, 0.1, 0},
+                                         {0.5, 0.5, 0},
+                                         {-0.6, -0.55, 0}}) {
     const Vec3 x{p.x, p.y, 1 + kR - kDelta};
-    expect_force(touch(H, x), {0, 0, 1}, K * kDelta, "over the diagonal at (" + std::to_string(p.x) + ", " +
-                                                          std::to_string(p.y) + ")");
+    expect_force(touch(H, x), {0, 0, 1}, K * kDelta,
+                 "over the diagonal at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")");
   }
 }
 
@@ -166,9 +178,11 @@ TEST(PhysicsHullContact, EdgeContactAlongBisectorCountedOnce) {
 TEST(PhysicsHullContact, SphereOverFaceNearEdgeGetsOnlyTheFaceForce) {
   const HullGeometry H = make_hull_geometry(cube(), 0.5);
   const double K = WallParams{}.kn;
-  expect_force(touch(H, {0.95, 0.2, 1 + kR - kDelta}), {0, 0, 1}, K * kDelta, "top face near +x edge");
+  expect_force(touch(H, {0.95, 0.2, 1 + kR - kDelta}), {0, 0, 1}, K * kDelta,
+               "top face near +x edge");
   // And symmetric: over the +x face near the top edge.
-  expect_force(touch(H, {1 + kR - kDelta, 0.2, 0.95}), {1, 0, 0}, K * kDelta, "+x face near top edge");
+  expect_force(touch(H, {1 + kR - kDelta, 0.2, 0.95}), {1, 0, 0}, K * kDelta,
+               "+x face near top edge");
 }
 
 // Sphere-vertex (Fig. 4, right): along the outward diagonal of each of the 8 corners. Each
@@ -180,15 +194,18 @@ TEST(PhysicsHullContact, VertexContactAlongCornerDirectionCountedOnce) {
   for (const Vec3& c : m.vertices) {
     const Vec3 dir = unit(c);
     const Result res = touch(H, c + dir * (kR - kDelta));
-    expect_force(res, dir, K * kDelta, "vertex " + std::to_string(c.x) + "," + std::to_string(c.y) + "," + std::to_string(c.z));
+    expect_force(
+        res, dir, K * kDelta,
+        "vertex " + std::to_string(c.x) + "," + std::to_string(c.y) + "," + std::to_string(c.z));
   }
 }
 
 // Out of reach (surface 1 mm away from a face, an edge, a vertex): no force at all.
 TEST(PhysicsHullContact, NoForceWithoutOverlap) {
   const HullGeometry H = make_hull_geometry(cube(), 0.5);
-  for (const Vec3& x : {Vec3{0.3, 0.4, 1 + kR + kDelta}, Vec3{1, 0, 1} + unit({1, 0, 1}) * (kR + kDelta),
-                        Vec3{1, 1, 1} + unit({1, 1, 1}) * (kR + kDelta)}) {
+  for (const Vec3& x :
+       {Vec3{0.3, 0.4, 1 + kR + kDelta}, Vec3{1, 0, 1} + unit({1, 0, 1}) * (kR + kDelta),
+        Vec3{1, 1, 1} + unit({1, 1, 1}) * (kR + kDelta)}) {
     const Result res = touch(H, x);
     EXPECT_EQ(res.count, 0);
     EXPECT_EQ(norm(res.force), 0.0);
@@ -267,7 +284,8 @@ TEST(PhysicsHullContact, DefaultHullIsClosedAndMatchesTableOneAndThirtyDegreeAng
         pts.push_back(a + (b - a) * ((z - a.z) / (b.z - a.z)));
       }
     *x_stem = -1e9, *half = 0;
-    for (const Vec3& q : pts) *x_stem = std::max(*x_stem, q.x), *half = std::max(*half, std::abs(q.y));
+    for (const Vec3& q : pts)
+      *x_stem = std::max(*x_stem, q.x), *half = std::max(*half, std::abs(q.y));
     *x_shoulder = -1e9;  // most forward point at the FULL half-beam (to the OBJ's rounding)
     for (const Vec3& q : pts)
       if (std::abs(q.y) >= *half - 1e-5) *x_shoulder = std::max(*x_shoulder, q.x);
@@ -277,17 +295,87 @@ TEST(PhysicsHullContact, DefaultHullIsClosedAndMatchesTableOneAndThirtyDegreeAng
     section(z, &xs, &xsh, &hb);
     EXPECT_NEAR(hb, 13.5, tol) << "z = " << z;
     EXPECT_NEAR(xs - xsh, bow, tol) << "z = " << z;
-    EXPECT_NEAR(xs - w9.x_max, (z - 9.0) / std::tan(30 * deg), tol) << "z = " << z;  // stem angle phi
+    EXPECT_NEAR(xs - w9.x_max, (z - 9.0) / std::tan(30 * deg), tol)
+        << "z = " << z;  // stem angle phi
     // waterline_extent takes "full beam" as |y| >= 99 % of the half-beam among the crossing
     // points, so off the design draft its bow length can come out short by up to ~1 %
     // (measured at z = 10 m: 23.207 m, -0.75 %, a crossing on the wedge 0.18 m ahead of the
     // shoulder reaches 99.2 % of the half-beam). It is exact at z = 9 (asserted above).
     const WaterlineExtent w = waterline_extent(m, z);
     EXPECT_NEAR(w.x_max - w.x_full_beam, bow, 0.01 * bow) << "z = " << z;
-    std::printf("  z = %.0f m: own section bow %.4f m, stem %.4f m; waterline_extent bow %.4f m\n", z, xs - xsh, xs,
-                w.x_max - w.x_full_beam);
+    std::printf("  z = %.0f m: own section bow %.4f m, stem %.4f m; waterline_extent bow %.4f m\n",
+                z, xs - xsh, xs, w.x_max - w.x_full_beam);
   }
-  std::printf("  snow-dragon.obj: %d triangles, L %.4f B %.4f H %.4f m; z = 9: half-beam %.4f, bow %.4f m "
-              "(13.5/tan 30 = %.4f), stem x %.4f m\n",
-              m.size(), hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, w9.half_beam, w9.x_max - w9.x_full_beam, bow, w9.x_max);
+  std::printf(
+      "  snow-dragon.obj: %d triangles, L %.4f B %.4f H %.4f m; z = 9: half-beam %.4f, bow %.4f m "
+      "(13.5/tan 30 = %.4f), stem x %.4f m\n",
+      m.size(), hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, w9.half_beam, w9.x_max - w9.x_full_beam, bow,
+      w9.x_max);
+}
+
+// A hull that starts on the cover: every sphere whose centre is inside the cube or nearer to
+// it than its radius goes, with the bonds that touch it; the rest keep their order, their
+// data and their bonds, renumbered. Checked against the box distance computed here: a
+// 14 x 14 x 2 grid of spheres (r = 0.15 m, spacing 0.3 m, centres at +-0.15, +-0.45, ...,
+// +-1.95 in x and y, z = 0 and 0.3) around the cube [-1, 1]^3. No centre lies within 1 cm of
+// the removal distance r, so the answer does not hang on rounding.
+TEST(HullStart, SpheresOnTheHullGoWithTheirBondsAndTheRestKeepOrderAndBonds) {
+  const int nx = 14, ny = 14, nz = 2;
+  auto index = [&](int x, int y, int z) { return (x * ny + y) * nz + z; };
+  Particles P;
+  P.resize(nx * ny * nz);
+  for (int x = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z) {
+        const int k = index(x, y, z);
+        P.pos[k] = {-1.95 + 0.3 * x, -1.95 + 0.3 * y, 0.3 * z};
+        P.radius[k] = kR;
+        P.mass[k] = k;  // a tag: the original index
+      }
+  Bonds B;
+  std::vector<std::array<int, 2>> ends;
+  for (int x = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z) {
+        if (x + 1 < nx) ends.push_back({index(x, y, z), index(x + 1, y, z)});
+        if (y + 1 < ny) ends.push_back({index(x, y, z), index(x, y + 1, z)});
+        if (z + 1 < nz) ends.push_back({index(x, y, z), index(x, y, z + 1)});
+      }
+  B.resize(static_cast<int>(ends.size()));
+  for (size_t b = 0; b < ends.size(); ++b) {
+    B.i[b] = ends[b][0], B.j[b] = ends[b][1];
+    B.length0[b] = 10000.0 * ends[b][0] + ends[b][1];  // a tag: the original ends
+  }
+  // Which spheres should stay, from the distance of each centre to the box.
+  std::vector<int> kept_old;
+  std::vector<int> new_of(P.size(), -1);
+  for (int k = 0; k < P.size(); ++k) {
+    const Vec3 c = P.pos[k];
+    const Vec3 out{std::max(std::abs(c.x) - 1, 0.0), std::max(std::abs(c.y) - 1, 0.0),
+                   std::max(std::abs(c.z) - 1, 0.0)};
+    const double dist = norm(out);  // 0 inside
+    ASSERT_GT(std::abs(dist - kR), 0.01) << "sphere " << k << " is too near the removal distance";
+    if (dist > kR) {
+      new_of[k] = static_cast<int>(kept_old.size());
+      kept_old.push_back(k);
+    }
+  }
+  const HullGeometry H = make_hull_geometry(cube(), 0.5);
+  const int removed = remove_particles_in_hull(P, B, H, ShipPose{});
+  EXPECT_EQ(removed, nx * ny * nz - static_cast<int>(kept_old.size()));
+  EXPECT_GT(removed, 0);
+  ASSERT_EQ(P.size(), static_cast<int>(kept_old.size()));
+  for (int m = 0; m < P.size(); ++m) {
+    EXPECT_EQ(P.mass[m], kept_old[m]) << "kept spheres keep their order";
+    EXPECT_EQ(P.radius[m], kR);
+  }
+  int want_bonds = 0;
+  for (const auto& e : ends) want_bonds += new_of[e[0]] >= 0 && new_of[e[1]] >= 0;
+  ASSERT_EQ(B.size(), want_bonds);
+  for (int b = 0; b < B.size(); ++b) {
+    const int i0 = static_cast<int>(B.length0[b] / 10000.0),
+              j0 = static_cast<int>(B.length0[b]) % 10000;
+    EXPECT_EQ(B.i[b], new_of[i0]) << "bond " << b;
+    EXPECT_EQ(B.j[b], new_of[j0]) << "bond " << b;
+  }
 }

@@ -31,6 +31,12 @@ struct Particles {
 
   int size() const { return static_cast<int>(pos.size()); }
   void resize(int n);
+  // Calls f on every per-particle array (for reordering or compacting them all at once).
+  template <class F>
+  void for_each_array(F&& f) {
+    f(pos), f(vel), f(omega), f(force), f(torque), f(radius), f(mass), f(inertia), f(anchor);
+    f(flags), f(broken), f(damage), f(stress);
+  }
 };
 
 enum BondState : uint8_t { kIntact = 0, kSoftening = 1, kBroken = 2 };
@@ -84,6 +90,13 @@ struct Bonds {
 
   int size() const { return static_cast<int>(i.size()); }
   void resize(int nb);
+  // Calls f on every per-bond array (not `types` or `block_start`); the creation parameters
+  // are among them, and are empty once the Simulation has released them.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(i), f(j), f(state), f(length0), f(radius), f(kn), f(ks), f(type), f(fs), f(mn), f(ms), f(kappa);
+    f(energy0), f(damage), f(ratio), f(break_time), f(break_mode);
+  }
 };
 
 // Per-particle incidence lists in CSR form: for particle p the entries

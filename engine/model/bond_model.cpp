@@ -95,11 +95,7 @@ void block_bonds(Bonds& B, int n) {
     auto old = v;
     for (int k = 0; k < nb; ++k) v[k] = old[order[k]];
   };
-  permute(B.i), permute(B.j), permute(B.state), permute(B.length0), permute(B.radius),
-      permute(B.kn);
-  permute(B.ks), permute(B.type), permute(B.fs), permute(B.mn), permute(B.ms), permute(B.kappa);
-  permute(B.energy0), permute(B.damage), permute(B.ratio), permute(B.break_time),
-      permute(B.break_mode);
+  B.for_each_array(permute);
 
   // Blocks of W consecutive particles, W >= the largest j - i: block k's bonds reach
   // particles [k W, (k + 2) W) at most, so blocks k and k + 2 share none. W does not depend

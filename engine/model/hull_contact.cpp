@@ -195,14 +195,24 @@ bool inside_hull(const HullGeometry& H, const ShipPose& pose, const Vec3& qw) {
       const auto& tri = H.mesh.tris[t];
       const Vec3 a = H.mesh.vertices[tri[0]], b = H.mesh.vertices[tri[1]],
                  c = H.mesh.vertices[tri[2]];
-      // Barycentric test of (q.x, q.y) in the triangle's projection, half-open on edges so a
-      // ray through a shared edge is counted once.
+      // Is (q.x, q.y) in the triangle's projection? Edge functions with the top-left rule: a
+      // point on an edge belongs to the triangle only if that edge is a top or left edge of
+      // it, so a ray through an edge two triangles share (the diagonal of a split quad) is
+      // counted once, not twice (which would flip the parity).
       const double d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
       if (d == 0) continue;  // vertical triangle: the ray runs along it
+      const Vec3 v[3] = {a, d > 0 ? b : c, d > 0 ? c : b};  // counter-clockwise seen from above
+      bool in = true;
+      for (int k = 0; k < 3 && in; ++k) {
+        const Vec3 &p0 = v[k], &p1 = v[(k + 1) % 3];
+        const double w = (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x);
+        const bool top_left = (p1.y == p0.y && p1.x < p0.x) || p1.y < p0.y;
+        in = w > 0 || (w == 0 && top_left);
+      }
+      if (!in) continue;
       const double l1 = ((b.y - c.y) * (q.x - c.x) + (c.x - b.x) * (q.y - c.y)) / d;
       const double l2 = ((c.y - a.y) * (q.x - c.x) + (a.x - c.x) * (q.y - c.y)) / d;
       const double l3 = 1 - l1 - l2;
-      if (l1 < 0 || l2 < 0 || l3 < 0 || l1 >= 1 || l2 >= 1 || l3 >= 1) continue;
       const double z_hit = l1 * a.z + l2 * b.z + l3 * c.z;
       if (z_hit > q.z) ++crossings;
     }
@@ -235,20 +245,13 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
   // to read), then trim each array: a copy of the whole state would double the memory a
   // large cover needs at the start. Trimming reallocates one array at a time.
   auto compact = [](auto& v, const std::vector<int32_t>& to, int count) {
+    if (v.size() != to.size()) return;  // an array not in use
     for (size_t k = 0; k < to.size(); ++k)
       if (to[k] >= 0) v[to[k]] = v[k];
     v.resize(count);
     v.shrink_to_fit();
   };
-  compact(P.pos, new_index, kept), compact(P.vel, new_index, kept),
-      compact(P.omega, new_index, kept);
-  compact(P.force, new_index, kept), compact(P.torque, new_index, kept),
-      compact(P.radius, new_index, kept);
-  compact(P.mass, new_index, kept), compact(P.inertia, new_index, kept),
-      compact(P.anchor, new_index, kept);
-  compact(P.flags, new_index, kept), compact(P.broken, new_index, kept),
-      compact(P.damage, new_index, kept);
-  compact(P.stress, new_index, kept);
+  P.for_each_array([&](auto& v) { compact(v, new_index, kept); });
   // A bond stays if both its spheres do; its ends are renumbered.
   const int nb0 = B.size();
   std::vector<int32_t> bond_to(nb0, -1);
@@ -256,13 +259,7 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
   for (int b = 0; b < nb0; ++b)
     if (new_index[B.i[b]] >= 0 && new_index[B.j[b]] >= 0) bond_to[b] = nb++;
   for (int b = 0; b < nb0; ++b) B.i[b] = new_index[B.i[b]], B.j[b] = new_index[B.j[b]];
-  compact(B.i, bond_to, nb), compact(B.j, bond_to, nb), compact(B.state, bond_to, nb);
-  compact(B.length0, bond_to, nb), compact(B.radius, bond_to, nb), compact(B.kn, bond_to, nb);
-  compact(B.ks, bond_to, nb), compact(B.type, bond_to, nb), compact(B.fs, bond_to, nb),
-      compact(B.mn, bond_to, nb);
-  compact(B.ms, bond_to, nb), compact(B.kappa, bond_to, nb), compact(B.energy0, bond_to, nb);
-  compact(B.damage, bond_to, nb), compact(B.ratio, bond_to, nb), compact(B.break_time, bond_to, nb);
-  compact(B.break_mode, bond_to, nb);
+  B.for_each_array([&](auto& v) { compact(v, bond_to, nb); });
   return n - kept;
 }
 
