@@ -113,13 +113,15 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   EXPECT_NE(line[9].find("view bow"), std::string::npos) << line[9];
   EXPECT_NE(line[10].find("help on"), std::string::npos) << line[10];
   EXPECT_NE(line[11].find("speed 0.5"), std::string::npos) << line[11];
-  // The rebuild with 0.4 m spheres: one layer through the 0.4 m ice, 30 x 15 spheres less the
-  // one the hull touches at t = 0 (quick.toml's start gap is 0.3 m; `icedem scene check` agrees).
-  EXPECT_NE(line[13].find("particles 449,"), std::string::npos) << line[13];
+  // The rebuild with 0.4 m spheres: one layer through the 0.4 m ice, 30 x 15 spheres, none
+  // removed (quick.toml's hull starts 0.3 m short of the ice; `icedem scene check` agrees).
+  // (Until inside_hull's shared-edge fix, a ray through a mesh edge made one sphere here count
+  // as inside the hull, and this said 449.)
+  EXPECT_NE(line[13].find("particles 450,"), std::string::npos) << line[13];
   EXPECT_GT(steps_of(line[15]), 0) << "played after the rebuild: " << line[15];
   EXPECT_EQ(steps_of(line[19]), 0) << "reset (while paused) returns to t = 0: " << line[19];
   EXPECT_NE(line[21].find("scene demo-small-ship.toml"), std::string::npos) << line[21];
-  EXPECT_EQ(line[21].find("particles 449,"), std::string::npos) << "the picked scene has its own cover";
+  EXPECT_EQ(line[21].find("particles 450,"), std::string::npos) << "the picked scene has its own cover";
   // The mouse camera, by the same calls the mouse handler makes; each line shows the camera
   // after its own action. Orbit: yaw -= 0.008 rad per pixel, pitch += 0.008 per pixel (printed
   // to 1e-5). Pan of 50 px moves the target by 50 pixel sizes at its depth, 2 d tan(fov/2) / h
