@@ -49,6 +49,10 @@ struct Workload {
 // W1 and W3: a sheet of nx x ny x 4 bonded spheres (d = 0.1 m), pushed by a wall at 1 m/s
 // across its whole width; the far edge and sides are held by the boundary. No water, no
 // gravity: the work is bonds, contacts and the wall, as in the LAMMPS bpm/rotational anchor.
+// The wall starts 1 mm short of the sheet (a wall started inside it would remove the spheres
+// it overlaps) and meets it within 35 steps; bonds begin to break after about 250 steps, when
+// it has pushed 7 mm in. The 300 warm-up steps take every size past that, so the timed steps
+// are the breaking stage (W1: about 700 bonds break in them; JSON `bonds_broken_timed`).
 Workload sheet(const std::string& name, int nx, int ny, long long steps) {
   Workload w;
   w.name = name;
@@ -62,11 +66,11 @@ Workload sheet(const std::string& name, int nx, int ny, long long steps) {
   p.run.gravity = 0;
   p.ship.speed = 1.0;
   p.ship.draft = 1.0;
-  p.ship.start_gap = -0.02;  // the wall starts pressed 2 cm into the sheet
+  p.ship.start_gap = 0.001;  // m of open water before the wall
   p.run.duration = 1e9;
   w.wall = true;
   w.steps = steps;
-  w.warmup = std::max(5LL, steps / 10);
+  w.warmup = 300;
   return w;
 }
 
@@ -85,6 +89,7 @@ json run_child(const Workload& w, int threads) {
   }
   for (long long k = 0; k < w.warmup; ++k) sim->step();
   const StepTimers before = sim->timers();
+  const int broken_before = sim->bonds_broken();
   const auto t0 = std::chrono::steady_clock::now();
   for (long long k = 0; k < w.steps; ++k) sim->step();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -96,6 +101,8 @@ json run_child(const Workload& w, int threads) {
   j["particles"] = sim->particles().size();
   j["bonds"] = sim->bonds_total();
   j["bonds_broken"] = sim->bonds_broken();
+  j["bonds_broken_timed"] = sim->bonds_broken() - broken_before;
+  j["warmup_steps"] = w.warmup;
   j["steps"] = w.steps;
   j["seconds"] = secs;
   j["particle_steps_per_second"] = static_cast<double>(sim->particles().size()) * static_cast<double>(w.steps) / secs;
@@ -140,7 +147,7 @@ json measure(const Workload& w, int threads) {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  Args args("icedem bench", "icedem bench [--workloads W1,W2,W3] [--repeat R] [--json FILE] [--max-particles N]",
+  Args args("icedem bench", "icedem bench [--workloads W1,W2,W3] [--repeat R] [--json FILE] [--max-particles N] [--steps N]",
             "Fixed workloads: W1 a 100 x 50 x 4 bonded sheet (20,000 spheres, 54,400 bonds) pushed by a\n"
             "rigid wall at 1 m/s; W2 the paper's straight scene at full size with the ship started\n"
             "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with 1 and 2\n"
@@ -150,11 +157,14 @@ int cmd_bench(int argc, char** argv) {
   args.option("json", "FILE", "", "also write the results as a JSON list");
   args.option("max-particles", "N", "1000000", "largest W3 size");
   args.option("scene", "FILE", "assets/scenes/paper-straight.toml", "scene of W2");
+  args.option("steps", "N", "0", "timed steps of every workload (0 = each workload's own)");
   try {
     if (!args.parse(argc, argv)) return kExitOk;
     const std::string list = args.get("workloads");
     const int repeat = args.integer("repeat");
     if (repeat < 1) throw ArgError("icedem bench: --repeat must be >= 1");
+    const long long steps = args.integer("steps");
+    if (steps < 0) throw ArgError("icedem bench: --steps must be >= 0");
     std::vector<Workload> work;
     if (list.find("W1") != std::string::npos) work.push_back(sheet("W1", 100, 50, 2000));
     if (list.find("W2") != std::string::npos) {
@@ -173,6 +183,8 @@ int cmd_bench(int argc, char** argv) {
         const int ny = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n) / 8.0)));
         work.push_back(sheet("W3-" + std::to_string(n), 2 * ny, ny, std::max(20LL, 40'000'000LL / n)));
       }
+    if (steps > 0)
+      for (auto& w : work) w.steps = steps;
     json all = json::array();
     std::printf("%-10s %7s %9s %7s %14s %10s %9s  %s\n", "workload", "threads", "particles", "steps", "p-steps/s",
                 "peak MiB", "B/part", "time per part of the step (s)");
