@@ -22,10 +22,11 @@ TEST(BenchCli, SheetWorkloadBreaksBondsInItsTimedStepsAndWritesTheIssuesJsonFiel
   const fs::path out = dir / "bench.json", log = dir / "bench.log";
   // W3 at 1e4: a 70 x 35 x 4 sheet (9800 spheres; the wall removes none); 300 warm-up steps
   // and 100 timed ones, once with 1 thread and once with 2.
-  ASSERT_EQ(test::icedem("bench --workloads W3 --max-particles 10000 --steps 100 --repeat 1 --json " +
-                             out.string(),
-                         log.string()),
-            0)
+  ASSERT_EQ(
+      test::icedem("bench --workloads W3 --max-particles 10000 --steps 100 --repeat 1 --json " +
+                       out.string(),
+                   log.string()),
+      0)
       << test::slurp(log);
   const auto all = nlohmann::json::parse(test::slurp(out));
   ASSERT_EQ(all.size(), 2u) << all.dump(2);
@@ -37,12 +38,14 @@ TEST(BenchCli, SheetWorkloadBreaksBondsInItsTimedStepsAndWritesTheIssuesJsonFiel
     EXPECT_EQ(j["steps"], 100);
     // Bonds of the lattice: (nx-1) ny L + nx (ny-1) L + nx ny (L-1).
     EXPECT_EQ(j["bonds"], 69 * 35 * 4 + 70 * 34 * 4 + 70 * 35 * 3);
-    EXPECT_GT(j["bonds_broken_timed"].get<int>(), 0) << "the timed steps must be the breaking stage";
+    EXPECT_GT(j["bonds_broken_timed"].get<int>(), 0)
+        << "the timed steps must be the breaking stage";
     EXPECT_GT(j["particle_steps_per_second"].get<double>(), 0);
     // The process holds at least the particle state (181 B per sphere, memory_estimate).
     EXPECT_GT(j["peak_memory_bytes"].get<double>(), 181.0 * 9800);
   }
-  EXPECT_EQ(all[0]["bonds_broken"], all[1]["bonds_broken"]) << "1 and 2 threads must break the same bonds";
+  EXPECT_EQ(all[0]["bonds_broken"], all[1]["bonds_broken"])
+      << "1 and 2 threads must break the same bonds";
   fs::remove_all(dir);
 }
 
