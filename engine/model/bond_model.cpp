@@ -13,27 +13,17 @@
 namespace icedem {
 namespace {
 
-// The turn of a bond over one step, shared by its shear force and bending moment: first the
-// rotation that takes the old axis a onto the new axis b (Rodrigues, k = a x b, c = a . b),
-// then the pair's mean spin phi about the new axis. A pair that turns rigidly thus carries
-// its shear force and bending moment with it, and they do no spurious work.
-struct Turn {
-  Vec3 k, b;
-  double c, inv_1pc;  // a . b and 1 / (1 + a . b)
-  double cp, sp;      // cos phi, sin phi
-  Turn(const Vec3& a, const Vec3& b_, double phi) : k(cross(a, b_)), b(b_), c(dot(a, b_)) {
-    inv_1pc = 1 / (1 + c);
-    // Small spin: cos and sin to third order (phi is a rotation per step, far below 1e-2).
-    const double p2 = phi * phi;
-    cp = 1 - 0.5 * p2;
-    sp = phi * (1 - p2 / 6);
-  }
-  Vec3 operator()(const Vec3& v) const {
-    Vec3 r = v * c + cross(k, v) + k * (dot(k, v) * inv_1pc);
-    r = r * cp + cross(b, r) * sp + b * (dot(b, r) * (1 - cp));
-    return r - b * dot(r, b);  // keep it exactly in the plane despite rounding
-  }
-};
+// Turns a vector of the bond's old tangent plane with the bond over one step, by the small
+// rotation vector theta (rad): v + theta x v + (theta x (theta x v)) / 2, Rodrigues' formula
+// to second order in |theta|, then keeps it in the new plane (normal to the axis n). The
+// error per step is |theta|^3 / 6 of |v|, and the length changes by |theta|^4 / 8 of it: a
+// bond's rotation per step is below 1e-2 rad (the speed limit over the step), so both are
+// far below what the incremental law's own step error is (PhysicsEnergy tests).
+inline Vec3 turn(const Vec3& v, const Vec3& theta, const Vec3& n) {
+  const Vec3 tv = cross(theta, v);
+  const Vec3 r = v + tv + cross(theta, tv) * 0.5;
+  return r - n * dot(r, n);
+}
 
 }  // namespace
 
@@ -133,14 +123,16 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         const Vec3 d = P.pos[j] - P.pos[i];
         const double L = std::sqrt(norm2(d)), inv_l = 1 / L;
         const Vec3 n = d * inv_l;  // unit axis from i to j
-        // The axis at the start of the step: positions moved by v dt in the drift.
-        const Vec3 d0 = d - (P.vel[j] - P.vel[i]) * dt;
-        const Vec3 n0 = d0 * (1 / std::sqrt(norm2(d0)));
-        const double spin = 0.5 * dot(P.omega[i] + P.omega[j], n) * dt;
-        const Vec3 ai = n * (L * T.frac_i),
-                   aj = n * (L * (T.frac_i - 1));  // arms to the bond centre
-        // Relative velocity of j's side of the bond against i's side, at the bond centre.
-        const Vec3 dv = (P.vel[j] + cross(P.omega[j], aj)) - (P.vel[i] + cross(P.omega[i], ai));
+        const double li = L * T.frac_i, lj = L - li;  // from i and from j to the bond centre
+        // The bond's turn over the step: the axis turns by n x (v_j - v_i) dt / L (the ends'
+        // transverse motion; first order, as the increments themselves are), and the pair
+        // spins about it by the mean of the ends' spins. A pair that turns rigidly thus
+        // carries its shear force and bending moment with it, and they do no spurious work.
+        const Vec3 dvc = P.vel[j] - P.vel[i];
+        const Vec3 theta = cross(n, dvc) * (dt * inv_l) + n * (0.5 * dot(P.omega[i] + P.omega[j], n) * dt);
+        // Relative velocity of j's side of the bond against i's side, at the bond centre
+        // (arms li n from i and -lj n from j): dvc + w_j x (-lj n) - w_i x (li n).
+        const Vec3 dv = dvc + cross(n, P.omega[j] * lj + P.omega[i] * li);
         const double dvn = dot(dv, n);
         const Vec3 dvt = dv - n * dvn;
         const Vec3 dw = P.omega[j] - P.omega[i];
@@ -150,10 +142,9 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         // Elastic forces on particle i, tension positive. The normal force is the summed
         // increment k_n A dUn, taken exactly as k_n A (L - L0) so it does not drift.
         const double fn = T.kn_a * (L - T.length0);
-        const Turn turn(n0, n, spin);
-        const Vec3 fs = turn(B.fs[b]) + dvt * (T.ks_a * dt);  // dFs = k_s A dUs
-        const double mn = B.mn[b] + T.ks_j * dwn * dt;        // dMn = k_s J dtheta_n
-        const Vec3 ms = turn(B.ms[b]) + dwt * (T.kn_i * dt);  // dMs = k_n I dtheta_s
+        const Vec3 fs = turn(B.fs[b], theta, n) + dvt * (T.ks_a * dt);  // dFs = k_s A dUs
+        const double mn = B.mn[b] + T.ks_j * dwn * dt;                  // dMn = k_s J dtheta_n
+        const Vec3 ms = turn(B.ms[b], theta, n) + dwt * (T.kn_i * dt);  // dMs = k_n I dtheta_s
         B.fs[b] = fs;
         B.mn[b] = mn;
         B.ms[b] = ms;
@@ -204,10 +195,12 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         const Vec3 f = (n * fn + fs) * keep + fdamp;  // on i; -f on j
         const Vec3 m = (n * mn + ms) * keep;          // moment on i; -m on j
         // No bond of another block running now touches i or j: plain adds, no race.
+        // The arms li n and -lj n are along the axis: the two ends' torques of f share n x f.
+        const Vec3 nf = cross(n, f);
         P.force[i] += f;
-        P.torque[i] += cross(ai, f) + m;
+        P.torque[i] += nf * li + m;
         P.force[j] -= f;
-        P.torque[j] += cross(aj, -f) - m;
+        P.torque[j] += nf * lj - m;
       }
   }
   return {dissipated, broke};
