@@ -1,5 +1,7 @@
 #include "model/bond_model.h"
 
+#include "core/hot_loop.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -102,6 +104,7 @@ void block_bonds(Bonds& B, int n) {
   }
 }
 
+ICEDEM_HOT_LOOP
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t) {
   const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);

@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "core/hot_loop.h"
+
 namespace icedem {
 
+ICEDEM_HOT_LOOP
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
                                  double dt) {
   const int np = L.size();
