@@ -27,7 +27,7 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
       const double ri = P.radius[i], rj = P.radius[j], rsum = ri + rj;
       if (dist2 >= rsum * rsum || dist2 == 0) {
         L.shear[p] = Vec3{};
-        L.f_on_i[p] = L.t_on_i[p] = Vec3{};
+        L.f_on_i[p] = L.lever_torque[p] = Vec3{};
         continue;
       }
       ++active;
@@ -79,8 +79,9 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
       elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(xs);
       const Vec3 f = n * -fn + ft;  // on i
       L.f_on_i[p] = f;
-      // The torque on j, cross(-rj n, -ft), is this one times rj / ri: the gather makes it.
-      L.t_on_i[p] = cross(n * ri, ft);
+      // The torques on i, cross(ri n, ft), and on j, cross(-rj n, -ft), are each sphere's
+      // radius times n x ft: the gather multiplies by it.
+      L.lever_torque[p] = cross(n, ft);
     }
   }
   return {dissipated, elastic, active};

@@ -19,7 +19,7 @@ struct ContactStepResult {
   int active = 0;         // pairs in contact
 };
 
-// Computes the force of every listed pair (PairList::f_on_i, t_on_i).
+// Computes the force of every listed pair (PairList::f_on_i, lever_torque).
 // As in Potyondy & Cundall's bonded-particle model, the contact acts in parallel with a
 // bond: bonded neighbours that overlap push apart as any other pair, so when a bond
 // breaks under compression no contact force appears out of nothing. Thread-parallel.

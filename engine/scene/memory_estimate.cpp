@@ -57,7 +57,7 @@ double bytes_per_bond() {
   return bytes_per_bond_state() + static_cast<double>(sizeof(BreakEvent));
 }
 
-// PairList: i, j (i32), shear, f_on_i, t_on_i (Vec3); its incidence item + first (twice);
+// PairList: i, j (i32), shear, f_on_i, lever_torque (Vec3); its incidence item + first (twice);
 // CellGrid's new_i, new_j, new_shear of the next build.
 double bytes_per_pair() {
   return 2 * kI + 3 * kV + 2 * (kI + kU8) + 2 * kI + kV;

@@ -129,7 +129,7 @@ void build_pair_list(const Particles& P, PairList& L, CellGrid& g) {
   L.shear.swap(g.new_shear);
   L.start.assign(counts.begin(), counts.end());
   L.f_on_i.resize(np);
-  L.t_on_i.resize(np);
+  L.lever_torque.resize(np);
   L.pos_at_build = P.pos;
 
   // Incidence for the gather: pairs where p is first, then pairs where p is second.

@@ -13,7 +13,7 @@ struct PairList {
   std::vector<int32_t> i, j;      // particle indices                              np
   std::vector<Vec3> shear;        // tangential spring displacement x_s (m)        np
   std::vector<Vec3> f_on_i;       // contact force on i this step (N); -f on j     np
-  std::vector<Vec3> t_on_i;       // torque on i (N m); on j it is t_on_i r_j / r_i  np
+  std::vector<Vec3> lever_torque; // n x f_t (N): each sphere's torque is its radius times it np
   std::vector<int32_t> start;     // CSR by i: pairs of i are [start[i], start[i+1])   n + 1
   Incidence incidence;            // pairs touching each particle, for the gather
   std::vector<Vec3> pos_at_build; // positions at the last build (m)               n

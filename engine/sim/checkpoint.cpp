@@ -84,7 +84,7 @@ void Simulation::save(ByteWriter& w) const {
   w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage), w.vec(B.ratio);
   w.vec(B.break_time), w.vec(B.break_mode);
   const PairList& L = m.pairs;
-  w.vec(L.i), w.vec(L.j), w.vec(L.shear), w.vec(L.f_on_i), w.vec(L.t_on_i), w.vec(L.start);
+  w.vec(L.i), w.vec(L.j), w.vec(L.shear), w.vec(L.f_on_i), w.vec(L.lever_torque), w.vec(L.start);
   w.vec(L.incidence.start), w.vec(L.incidence.item), w.vec(L.incidence.first), w.vec(L.pos_at_build);
   w.pod(L.skin), w.pod(L.builds);
   w.vec(m.tri_force), w.vec(m.tri_pressure), w.vec(m.tri_sum), w.vec(m.tri_peak);
@@ -110,7 +110,7 @@ void Simulation::load(ByteReader& r) {
   if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
     throw CheckpointError("the checkpoint was written for a different scene (particle or bond counts differ)");
   PairList& L = m.pairs;
-  r.vec(L.i), r.vec(L.j), r.vec(L.shear), r.vec(L.f_on_i), r.vec(L.t_on_i), r.vec(L.start);
+  r.vec(L.i), r.vec(L.j), r.vec(L.shear), r.vec(L.f_on_i), r.vec(L.lever_torque), r.vec(L.start);
   r.vec(L.incidence.start), r.vec(L.incidence.item), r.vec(L.incidence.first), r.vec(L.pos_at_build);
   L.skin = r.pod<double>();
   L.builds = r.pod<long long>();

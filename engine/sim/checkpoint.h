@@ -15,7 +15,8 @@ struct CheckpointError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr uint32_t kCheckpointVersion = 4;
+// 5: contact pairs store n x f_t (lever_torque), not the torque on i.
+constexpr uint32_t kCheckpointVersion = 5;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

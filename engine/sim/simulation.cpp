@@ -205,23 +205,21 @@ void Simulation::Impl::compute_forces() {
     const ContactStepResult r = contact_forces(P, pairs, p.contact, dt);
     diss += r.dissipated;
     contact_elastic = r.elastic;
-    // Gather the pairs' forces per particle, in incidence order.
+    // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
+    // their own radius times its n x f_t as torque.
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      Vec3 f = P.force[i], tq = P.torque[i];
+      Vec3 f = P.force[i], lever{};
       for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
         const int q = pairs.incidence.item[e];
-        if (pairs.incidence.first[e]) {
+        if (pairs.incidence.first[e])
           f += pairs.f_on_i[q];
-          tq += pairs.t_on_i[q];
-        } else {  // i is the pair's second sphere: torque t_on_i r_j / r_i (same lever, other
-                  // radius)
+        else
           f -= pairs.f_on_i[q];
-          tq += pairs.t_on_i[q] * (P.radius[i] / P.radius[pairs.i[q]]);
-        }
+        lever += pairs.lever_torque[q];
       }
       P.force[i] = f;
-      P.torque[i] = tq;
+      P.torque[i] += lever * P.radius[i];
     }
   }
   if (use_water) {
