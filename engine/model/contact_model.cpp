@@ -63,8 +63,10 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
       xs += vt * dt;
       Vec3 ft = xs * ks + vt * cs;  // on i, along j's motion relative to i
       const double cap = cp.friction * std::abs(fn);
-      const double ftl = norm(ft);
-      if (ftl > cap) {
+      // Compared squared: a sticking contact, the common case in a cover, needs no root.
+      const double ftl2 = norm2(ft);
+      if (ftl2 > cap * cap) {
+        const double ftl = std::sqrt(ftl2);
         // Sliding: the force is mu |F_n| and the spring keeps only what it can hold. The energy
         // lost is the work of the force on the relative motion less what the spring gained
         // (the damper can turn the force away from the spring, so the slip length alone is not it).
