@@ -49,11 +49,16 @@ TEST(BenchCli, SheetWorkloadBreaksBondsInItsTimedStepsAndWritesTheIssuesJsonFiel
   fs::remove_all(dir);
 }
 
-TEST(BenchCli, NegativeStepsAreRefusedWithTheOptionNamed) {
+TEST(BenchCli, BadStepsOrThreadCountsAreRefusedWithTheOptionNamed) {
   const fs::path dir = test::temp_dir("bench-bad");
   const fs::path log = dir / "bench.log";
-  EXPECT_EQ(test::icedem("bench --workloads W1 --steps -3", log.string()), 2);
-  EXPECT_NE(test::slurp(log).find("--steps"), std::string::npos) << test::slurp(log);
+  for (const auto& [args, option] : {std::pair<std::string, std::string>{"--steps -3", "--steps"},
+                                     {"--threads 1,x", "--threads"},
+                                     {"--threads 0", "--threads"},
+                                     {"--threads 1,,2", "--threads"}}) {
+    EXPECT_EQ(test::icedem("bench --workloads W1 " + args, log.string()), 2) << args;
+    EXPECT_NE(test::slurp(log).find(option), std::string::npos) << args << ": " << test::slurp(log);
+  }
   fs::remove_all(dir);
 }
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -29,8 +30,10 @@ using nlohmann::json;
 TriMesh wall_box(double width, double height) {
   TriMesh m;
   const double y = 0.5 * width;
-  m.vertices = {{-1, -y, 0}, {0, -y, 0}, {0, y, 0}, {-1, y, 0}, {-1, -y, height}, {0, -y, height}, {0, y, height}, {-1, y, height}};
-  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {1, 2, 6, 5}, {0, 4, 7, 3}, {0, 1, 5, 4}, {3, 7, 6, 2}};
+  m.vertices = {{-1, -y, 0},      {0, -y, 0},      {0, y, 0},      {-1, y, 0},
+                {-1, -y, height}, {0, -y, height}, {0, y, height}, {-1, y, height}};
+  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {1, 2, 6, 5},
+                       {0, 4, 7, 3}, {0, 1, 5, 4}, {3, 7, 6, 2}};
   for (const auto& f : q) {
     m.tris.push_back({f[0], f[1], f[2]});
     m.tris.push_back({f[0], f[2], f[3]});
@@ -105,7 +108,8 @@ json run_child(const Workload& w, int threads) {
   j["warmup_steps"] = w.warmup;
   j["steps"] = w.steps;
   j["seconds"] = secs;
-  j["particle_steps_per_second"] = static_cast<double>(sim->particles().size()) * static_cast<double>(w.steps) / secs;
+  j["particle_steps_per_second"] =
+      static_cast<double>(sim->particles().size()) * static_cast<double>(w.steps) / secs;
   j["peak_memory_bytes"] = static_cast<double>(ru.ru_maxrss) * 1024.0;
   j["bytes_per_particle"] = static_cast<double>(ru.ru_maxrss) * 1024.0 / sim->particles().size();
   json parts;
@@ -147,17 +151,21 @@ json measure(const Workload& w, int threads) {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  Args args("icedem bench", "icedem bench [--workloads W1,W2,W3] [--repeat R] [--json FILE] [--max-particles N] [--steps N]",
-            "Fixed workloads: W1 a 100 x 50 x 4 bonded sheet (20,000 spheres, 54,400 bonds) pushed by a\n"
-            "rigid wall at 1 m/s; W2 the paper's straight scene at full size with the ship started\n"
-            "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with 1 and 2\n"
-            "threads, R times (the median is reported), each in its own process.");
+  Args args(
+      "icedem bench",
+      "icedem bench [--workloads W1,W2,W3] [--repeat R] [--json FILE] [--max-particles N] [--steps "
+      "N] [--threads LIST]",
+      "Fixed workloads: W1 a 100 x 50 x 4 bonded sheet (20,000 spheres, 54,400 bonds) pushed by a\n"
+      "rigid wall at 1 m/s; W2 the paper's straight scene at full size with the ship started\n"
+      "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with 1 and 2\n"
+      "threads, R times (the median is reported), each in its own process.");
   args.option("workloads", "LIST", "W1,W2,W3", "workloads to run");
   args.option("repeat", "R", "3", "repetitions of each measurement; the median is reported");
   args.option("json", "FILE", "", "also write the results as a JSON list");
   args.option("max-particles", "N", "1000000", "largest W3 size");
   args.option("scene", "FILE", "assets/scenes/paper-straight.toml", "scene of W2");
   args.option("steps", "N", "0", "timed steps of every workload (0 = each workload's own)");
+  args.option("threads", "LIST", "1,2", "thread counts to run each workload with");
   try {
     if (!args.parse(argc, argv)) return kExitOk;
     const std::string list = args.get("workloads");
@@ -181,28 +189,51 @@ int cmd_bench(int argc, char** argv) {
       for (long long n : {10'000LL, 100'000LL, 1'000'000LL}) {
         if (n > args.integer("max-particles")) continue;
         const int ny = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n) / 8.0)));
-        work.push_back(sheet("W3-" + std::to_string(n), 2 * ny, ny, std::max(20LL, 40'000'000LL / n)));
+        work.push_back(
+            sheet("W3-" + std::to_string(n), 2 * ny, ny, std::max(20LL, 40'000'000LL / n)));
       }
+    std::vector<int> thread_counts;
+    {
+      const std::string tl = args.get("threads");
+      size_t at = 0;
+      while (at <= tl.size()) {
+        const size_t comma = std::min(tl.find(',', at), tl.size());
+        const std::string item = tl.substr(at, comma - at);
+        char* end = nullptr;
+        const long v = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0' || v < 1 || v > 1024)
+          throw ArgError(
+              "icedem bench: --threads expects a comma-separated list of thread counts >= 1, got "
+              "'" +
+              tl + "'");
+        thread_counts.push_back(static_cast<int>(v));
+        at = comma + 1;
+      }
+    }
     if (steps > 0)
       for (auto& w : work) w.steps = steps;
     json all = json::array();
-    std::printf("%-10s %7s %9s %7s %14s %10s %9s  %s\n", "workload", "threads", "particles", "steps", "p-steps/s",
-                "peak MiB", "B/part", "time per part of the step (s)");
+    std::printf("%-10s %7s %9s %7s %14s %10s %9s  %s\n", "workload", "threads", "particles",
+                "steps", "p-steps/s", "peak MiB", "B/part", "time per part of the step (s)");
     for (const auto& w : work)
-      for (int threads : {1, 2}) {
+      for (int threads : thread_counts) {
         std::vector<json> runs;
         for (int r = 0; r < repeat; ++r) runs.push_back(measure(w, threads));
         std::sort(runs.begin(), runs.end(), [](const json& a, const json& b) {
-          return a["particle_steps_per_second"].get<double>() < b["particle_steps_per_second"].get<double>();
+          return a["particle_steps_per_second"].get<double>() <
+                 b["particle_steps_per_second"].get<double>();
         });
         json j = runs[runs.size() / 2];
         j["repeat"] = repeat;
         std::string parts;
         for (auto& [k, v] : j["part_seconds"].items())
-          if (v.get<double>() > 0.0005) parts += k + " " + std::to_string(v.get<double>()).substr(0, 5) + "  ";
-        std::printf("%-10s %7d %9d %7lld %14.4g %10.1f %9.0f  %s\n", w.name.c_str(), threads, j["particles"].get<int>(),
-                    j["steps"].get<long long>(), j["particle_steps_per_second"].get<double>(),
-                    j["peak_memory_bytes"].get<double>() / 1048576.0, j["bytes_per_particle"].get<double>(), parts.c_str());
+          if (v.get<double>() > 0.0005)
+            parts += k + " " + std::to_string(v.get<double>()).substr(0, 5) + "  ";
+        std::printf("%-10s %7d %9d %7lld %14.4g %10.1f %9.0f  %s\n", w.name.c_str(), threads,
+                    j["particles"].get<int>(), j["steps"].get<long long>(),
+                    j["particle_steps_per_second"].get<double>(),
+                    j["peak_memory_bytes"].get<double>() / 1048576.0,
+                    j["bytes_per_particle"].get<double>(), parts.c_str());
         std::fflush(stdout);
         all.push_back(j);
       }
