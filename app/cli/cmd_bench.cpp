@@ -158,7 +158,8 @@ int cmd_bench(int argc, char** argv) {
       "Fixed workloads: W1 a 100 x 50 x 4 bonded sheet (20,000 spheres, 54,400 bonds) pushed by a\n"
       "rigid wall at 1 m/s; W2 the paper's straight scene at full size with the ship started\n"
       "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with 1 and 2\n"
-      "threads, R times (the median is reported), each in its own process.");
+      "threads, R times (the median is reported), each in its own process; each round runs every\n"
+      "thread count in turn, and the speed-up is the median of the rounds' own ratios.");
   args.option("workloads", "LIST", "W1,W2,W3", "workloads to run");
   args.option("repeat", "R", "3", "repetitions of each measurement; the median is reported");
   args.option("json", "FILE", "", "also write the results as a JSON list");
@@ -213,30 +214,56 @@ int cmd_bench(int argc, char** argv) {
     if (steps > 0)
       for (auto& w : work) w.steps = steps;
     json all = json::array();
-    std::printf("%-10s %7s %9s %7s %14s %10s %9s  %s\n", "workload", "threads", "particles",
-                "steps", "p-steps/s", "peak MiB", "B/part", "time per part of the step (s)");
-    for (const auto& w : work)
-      for (int threads : thread_counts) {
-        std::vector<json> runs;
-        for (int r = 0; r < repeat; ++r) runs.push_back(measure(w, threads));
-        std::sort(runs.begin(), runs.end(), [](const json& a, const json& b) {
-          return a["particle_steps_per_second"].get<double>() <
-                 b["particle_steps_per_second"].get<double>();
-        });
-        json j = runs[runs.size() / 2];
+    std::printf("%-10s %7s %9s %7s %11s %19s %8s %10s %7s  %s\n", "workload", "threads",
+                "particles", "steps", "p-steps/s", "(min-max of runs)", "speed-up", "peak MiB",
+                "B/part", "time per part of the step (s)");
+    auto rate = [](const json& j) { return j["particle_steps_per_second"].get<double>(); };
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const size_t m = v.size() / 2;
+      return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+    };
+    for (const auto& w : work) {
+      // Rounds, each running every thread count in turn: a slow spell of the (shared) machine
+      // then hits a round's runs together, and the speed-up is the median of the rounds' own
+      // ratios, not a ratio of medians taken minutes apart.
+      std::vector<std::vector<json>> runs(thread_counts.size());
+      for (int r = 0; r < repeat; ++r)
+        for (size_t c = 0; c < thread_counts.size(); ++c)
+          runs[c].push_back(measure(w, thread_counts[c]));
+      for (size_t c = 0; c < thread_counts.size(); ++c) {
+        std::vector<double> rates, ratios;
+        for (int r = 0; r < repeat; ++r) {
+          rates.push_back(rate(runs[c][r]));
+          ratios.push_back(rate(runs[c][r]) / rate(runs[0][r]));
+        }
+        // The reported run is the median one (odd repeat; the upper middle one otherwise).
+        std::vector<json> sorted = runs[c];
+        std::sort(sorted.begin(), sorted.end(),
+                  [&](const json& x, const json& y) { return rate(x) < rate(y); });
+        json j = sorted[sorted.size() / 2];
         j["repeat"] = repeat;
+        j["particle_steps_per_second"] = median(rates);
+        j["particle_steps_per_second_runs"] = rates;  // in round order
+        j["speedup_over_threads"] = thread_counts[0];
+        j["speedup"] = median(ratios);  // median over rounds of this / the first thread count
         std::string parts;
         for (auto& [k, v] : j["part_seconds"].items())
           if (v.get<double>() > 0.0005)
             parts += k + " " + std::to_string(v.get<double>()).substr(0, 5) + "  ";
-        std::printf("%-10s %7d %9d %7lld %14.4g %10.1f %9.0f  %s\n", w.name.c_str(), threads,
-                    j["particles"].get<int>(), j["steps"].get<long long>(),
-                    j["particle_steps_per_second"].get<double>(),
+        char spread[64];
+        std::snprintf(spread, sizeof spread, "(%.3g-%.3g)",
+                      *std::min_element(rates.begin(), rates.end()),
+                      *std::max_element(rates.begin(), rates.end()));
+        std::printf("%-10s %7d %9d %7lld %11.4g %19s %8.2f %10.1f %7.0f  %s\n", w.name.c_str(),
+                    thread_counts[c], j["particles"].get<int>(), j["steps"].get<long long>(),
+                    median(rates), spread, median(ratios),
                     j["peak_memory_bytes"].get<double>() / 1048576.0,
                     j["bytes_per_particle"].get<double>(), parts.c_str());
         std::fflush(stdout);
         all.push_back(j);
       }
+    }
     if (!args.get("json").empty()) {
       std::ofstream o(args.get("json"));
       o << all.dump(2) << "\n";
