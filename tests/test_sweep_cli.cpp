@@ -171,3 +171,29 @@ TEST(SweepReference, HullDimensionsComeFromTheMeshWaterline) {
 
 }  // namespace
 }  // namespace icedem::cli
+
+namespace icedem::cli {
+namespace {
+
+// The sweep's error bar reads forces.csv by column name: here resistance is the third column
+// and another follows it. 100 rows at 0.1 s in the window [0, 9.95] s, five batches of 20
+// rows holding 0, 1, 2, 3, 4 N: batch means 0..4, standard error sqrt(2.5 / 5) N. A row after
+// the window (1e9 N) and a torn last row must not count.
+TEST(SweepSteady, ResistanceColumnIsFoundByNameAndOnlyTheWindowCounts) {
+  const fs::path dir = test::temp_dir("steady");
+  {
+    std::ofstream f(dir / "forces.csv");
+    f << "t,extra,resistance,fx\n";
+    for (int k = 0; k < 100; ++k) f << k * 0.1 << ",7," << k / 20 << ",0\n";
+    f << "20,7,1e9,0\n";
+    f << "20.1,7";  // torn
+  }
+  CaseSummary s;
+  s.steady_t0 = 0;
+  s.steady_t1 = 9.95;
+  EXPECT_NEAR(steady_mean_stderr(dir.string(), s), std::sqrt(0.5), 1e-12);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace icedem::cli

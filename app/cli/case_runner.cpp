@@ -176,10 +176,27 @@ static std::vector<double> steady_resistance(const std::string& case_dir, double
   std::ifstream in(fs::path(case_dir) / "forces.csv");
   std::string line;
   if (!std::getline(in, line)) return out;
-  // Columns t,fx,fy,fz,resistance,... (RunRecorder's header).
+  // The columns by their names in RunRecorder's header, so a new column cannot shift them.
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::istringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> names = split(line);
+  const auto col = [&](const char* name) {
+    return static_cast<size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const size_t ct = col("t"), cr = col("resistance");
+  if (ct >= names.size() || cr >= names.size()) return out;  // not a forces.csv: no samples
   while (std::getline(in, line)) {
-    double t = 0, fx = 0, fy = 0, fz = 0, r = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &t, &fx, &fy, &fz, &r) != 5) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != names.size()) continue;  // a torn last row
+    char* end = nullptr;
+    const double t = std::strtod(cells[ct].c_str(), &end);
+    if (*end != '\0') continue;
+    const double r = std::strtod(cells[cr].c_str(), &end);
+    if (*end != '\0') continue;
     if (t >= t0 && t <= t1) out.push_back(r);
   }
   return out;
