@@ -38,33 +38,24 @@ struct Budget {
 };
 
 Budget budget(const fs::path& out) {
+  const Csv e = read_csv(out / "energy.csv");
+  const size_t gravity = e.col("gravity"), buoyancy = e.col("buoyancy"), hull = e.col("hull_work"),
+               balance = e.col("balance_error");
   Budget b;
-  std::istringstream in(slurp(out / "energy.csv"));
-  std::string line;
-  std::getline(in, line);
-  double bal0 = NAN, pot0 = NAN, released = 0, bal = NAN;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) v.push_back(std::strtod(f.c_str(), nullptr));
-    if (v.size() != 10) continue;
-    for (double x : v) b.finite = b.finite && std::isfinite(x);
-    const double pot = v[5] + v[6];
-    if (b.rows++ == 0) bal0 = v[9], pot0 = pot;
-    released = std::max(released, pot0 - pot);
-    bal = v[9];
-    b.hull_work = v[7];
+  b.finite = e.finite;
+  b.rows = e.rows.size();
+  if (e.rows.empty()) {  // no budget at all: fail every bound
+    b.finite = false;
+    b.drift = b.e_in = NAN;
+    return b;
   }
-  b.drift = bal - bal0;
+  const double bal0 = e.rows.front()[balance], pot0 = e.rows.front()[gravity] + e.rows.front()[buoyancy];
+  double released = 0;
+  for (const auto& v : e.rows) released = std::max(released, pot0 - (v[gravity] + v[buoyancy]));
+  b.hull_work = e.rows.back()[hull];
+  b.drift = e.rows.back()[balance] - bal0;
   b.e_in = std::max(b.hull_work, released);
   return b;
-}
-
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 }  // namespace

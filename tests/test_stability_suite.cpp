@@ -28,47 +28,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  bool all_finite = true;
-  std::string first_bad;
-  int col(const std::string& name) const {
-    for (size_t k = 0; k < header.size(); ++k)
-      if (header[k] == name) return static_cast<int>(k);
-    return -1;
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  Csv c;
-  std::istringstream in(slurp(p));
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  {
-    std::istringstream h(line);
-    std::string f;
-    while (std::getline(h, f, ',')) c.header.push_back(f);
-  }
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> row;
-    std::istringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(f.c_str(), &end);
-      if (end == f.c_str() || !std::isfinite(v)) {
-        if (c.all_finite) c.first_bad = p.filename().string() + ": '" + line + "'";
-        c.all_finite = false;
-      }
-      row.push_back(v);
-    }
-    c.rows.push_back(row);
-  }
-  return c;
-}
-
 struct Case {
   const char* name;      // tests/stress/<name>.toml
   double tolerance;      // |balance drift| <= tolerance * E_in
@@ -142,12 +101,11 @@ TEST_P(StabilitySuite, AutomaticStepFinishesFiniteWithBoundedEnergy) {
   const Csv energy = read_csv(d / "out" / "energy.csv");
   ASSERT_GT(forces.rows.size(), 5u);
   ASSERT_GT(energy.rows.size(), 5u);
-  EXPECT_TRUE(forces.all_finite) << forces.first_bad;
-  EXPECT_TRUE(energy.all_finite) << energy.first_bad;
+  EXPECT_TRUE(forces.finite) << forces.first_bad;
+  EXPECT_TRUE(energy.finite) << energy.first_bad;
 
-  const int ig = energy.col("gravity"), ib = energy.col("buoyancy"), iw = energy.col("hull_work"),
-            ie = energy.col("balance_error");
-  ASSERT_TRUE(ig >= 0 && ib >= 0 && iw >= 0 && ie >= 0);
+  const size_t ig = energy.col("gravity"), ib = energy.col("buoyancy"), iw = energy.col("hull_work"),
+               ie = energy.col("balance_error");
   const auto& first = energy.rows.front();
   const auto& last = energy.rows.back();
   double released = 0;

@@ -25,35 +25,20 @@ struct EnergyRun {
 };
 
 EnergyRun read_run(const fs::path& out) {
+  const Csv e = read_csv(out / "energy.csv");
+  const size_t kinetic = e.col("kinetic"), hull = e.col("hull_work"), balance = e.col("balance_error");
   EnergyRun r;
-  std::istringstream in(slurp(out / "energy.csv"));
-  std::string line;
-  std::getline(in, line);  // t,kinetic,...,hull_work,dissipated,balance_error
-  double bal0 = NAN, bal = NAN;
-  bool first = true;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) v.push_back(std::strtod(f.c_str(), nullptr));
-    if (v.size() != 10) continue;
-    for (double x : v) r.finite = r.finite && std::isfinite(x);
-    if (first) r.ke_first = v[1], bal0 = v[9], first = false;
-    r.ke_max = std::max(r.ke_max, v[1]);
-    bal = v[9];
-    r.hull_work = v[7];
+  r.finite = e.finite && !e.rows.empty();  // no rows: nothing to trust
+  if (!e.rows.empty()) {
+    r.ke_first = e.rows.front()[kinetic];
+    for (const auto& v : e.rows) r.ke_max = std::max(r.ke_max, v[kinetic]);
+    r.hull_work = e.rows.back()[hull];
+    r.drift = e.rows.back()[balance] - e.rows.front()[balance];
   }
-  r.drift = bal - bal0;
   const auto sum = nlohmann::json::parse(slurp(out / "summary.json"));
   r.bonds = sum["bonds"].get<int>();
   r.broken = sum["bonds_broken"].get<int>();
   return r;
-}
-
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 double stated_limit(const fs::path& d, const std::string& scene) {
