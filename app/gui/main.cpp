@@ -395,12 +395,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "icedem-gui: script %zu '%s%s%s': t = %.6f s, steps %lld, %s, speed %.3g, particles %d, bonds "
                      "broken %d, view %s, colour %s, selected %d, help %s, scene %s, camera yaw %.5f pitch %.5f "
-                     "distance %.6g target (%.5f, %.5f, %.5f) fb %dx%d%s%s\n",
+                     "distance %.6g target (%.5f, %.5f, %.5f) fb %dx%d%s%s%s%s\n",
                      next_action, a.verb.c_str(), a.arg.empty() ? "" : " ", a.arg.c_str(), st.time, st.steps,
                      st.playing ? "playing" : "paused", double(speed_f), st.particles, st.bonds_broken,
                      view_name.c_str(), render::field_name(opt.field), opt.selected, show_help ? "on" : "off",
                      fs::path(scene_path).filename().c_str(), cam.yaw, cam.pitch, cam.distance, cam.target.x,
-                     cam.target.y, cam.target.z, fb_w, fb_h, failed.empty() ? "" : "; FAILED: ", failed.c_str());
+                     cam.target.y, cam.target.z, fb_w, fb_h, st.diverged ? "; diverged: " : "",
+                     st.diverged ? st.why.c_str() : "", failed.empty() ? "" : "; FAILED: ", failed.c_str());
         if (!failed.empty()) script_failed = true;
       }
       script_done = next_action >= script.size() && wait_frames == 0;

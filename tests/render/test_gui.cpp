@@ -28,13 +28,15 @@ TEST(Gui, OpensUnderXvfbRunsFramesAndWritesAScreenshot) {
   std::string out;
   if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path gui = fs::path(ICEDEM_BINARY).parent_path() / "gui" / "icedem-gui";
-  if (!fs::exists(gui)) GTEST_SKIP() << gui << " is not built (cmake --build ... --target icedem-gui)";
+  if (!fs::exists(gui))
+    GTEST_SKIP() << gui << " is not built (cmake --build ... --target icedem-gui)";
   const fs::path shot = fs::temp_directory_path() / "icedem_gui_test.png";
   fs::remove(shot);
   const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
-  const int rc = test::run(kXvfb + gui.string() + " " + scene +
-                               " --size 480x320 --frames 5 --view top --screenshot " + shot.string(),
-                           &out);
+  const int rc =
+      test::run(kXvfb + gui.string() + " " + scene +
+                    " --size 480x320 --frames 5 --view top --screenshot " + shot.string(),
+                &out);
   ASSERT_EQ(rc, 0) << out;
   test::Image im;
   ASSERT_TRUE(read_png(shot.string(), &im.w, &im.h, &im.px)) << out;
@@ -87,12 +89,31 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   const fs::path shot = fs::temp_directory_path() / "icedem_gui_script.png";
   fs::remove(shot);
   const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
-  const std::vector<std::string> actions = {
-      "wait 3",      "pause",    "wait 30", "step 3",    "wait 30", "pick 240 160",
-      "color speed", "view bow", "help",    "speed 0.5", "set ice.particle_diameter=0.4",
-      "wait 60",     "play",     "wait 30", "pause",     "wait 10", "reset",
-      "wait 30",     "scene demo-small-ship.toml",
-      "wait 60",     "screenshot " + shot.string(),      "orbit 100 -20", "pan 50 0", "zoom 2", "play"};
+  const std::vector<std::string> actions = {"wait 3",
+                                            "pause",
+                                            "wait 30",
+                                            "step 3",
+                                            "wait 30",
+                                            "pick 240 160",
+                                            "color speed",
+                                            "view bow",
+                                            "help",
+                                            "speed 0.5",
+                                            "set ice.particle_diameter=0.4",
+                                            "wait 60",
+                                            "play",
+                                            "wait 30",
+                                            "pause",
+                                            "wait 10",
+                                            "reset",
+                                            "wait 30",
+                                            "scene demo-small-ship.toml",
+                                            "wait 60",
+                                            "screenshot " + shot.string(),
+                                            "orbit 100 -20",
+                                            "pan 50 0",
+                                            "zoom 2",
+                                            "play"};
   std::string script;
   for (const auto& a : actions) script += a + "; ";
   const int rc = test::run(kXvfb + gui.string() + " " + scene +
@@ -106,9 +127,11 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   }
   EXPECT_NE(line[1].find("playing"), std::string::npos) << "a script starts the run playing";
   EXPECT_NE(line[4].find("paused"), std::string::npos) << line[4];  // 'pause', 'wait 30'
-  EXPECT_EQ(steps_of(line[6]) - steps_of(line[4]), 3) << line[4] << "\n" << line[6];  // 'step 3', 'wait 30'
+  EXPECT_EQ(steps_of(line[6]) - steps_of(line[4]), 3) << line[4] << "\n"
+                                                      << line[6];        // 'step 3', 'wait 30'
   EXPECT_EQ(line[6].find("selected -1"), std::string::npos) << line[6];  // before the pick: none
-  EXPECT_EQ(line[7].find("selected -1"), std::string::npos) << "the top view's centre is ice: " << line[7];
+  EXPECT_EQ(line[7].find("selected -1"), std::string::npos)
+      << "the top view's centre is ice: " << line[7];
   EXPECT_NE(line[8].find("colour speed"), std::string::npos) << line[8];
   EXPECT_NE(line[9].find("view bow"), std::string::npos) << line[9];
   EXPECT_NE(line[10].find("help on"), std::string::npos) << line[10];
@@ -121,7 +144,8 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   EXPECT_GT(steps_of(line[15]), 0) << "played after the rebuild: " << line[15];
   EXPECT_EQ(steps_of(line[19]), 0) << "reset (while paused) returns to t = 0: " << line[19];
   EXPECT_NE(line[21].find("scene demo-small-ship.toml"), std::string::npos) << line[21];
-  EXPECT_EQ(line[21].find("particles 450,"), std::string::npos) << "the picked scene has its own cover";
+  EXPECT_EQ(line[21].find("particles 450,"), std::string::npos)
+      << "the picked scene has its own cover";
   // The mouse camera, by the same calls the mouse handler makes; each line shows the camera
   // after its own action. Orbit: yaw -= 0.008 rad per pixel, pitch += 0.008 per pixel (printed
   // to 1e-5). Pan of 50 px moves the target by 50 pixel sizes at its depth, 2 d tan(fov/2) / h
@@ -131,15 +155,77 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
   EXPECT_NEAR(number_after(line[22], "pitch "), pitch0 - 0.16, 2e-5) << line[22];
   const double d = number_after(line[23], "distance "), h = number_after(line[23], "fb 480x");
   const double tx0 = number_after(line[22], "target ("), tx1 = number_after(line[23], "target (");
-  const auto ty = [&](const std::string& l) { return std::stod(l.substr(l.find(", ", l.find("target (")) + 2)); };
+  const auto ty = [&](const std::string& l) {
+    return std::stod(l.substr(l.find(", ", l.find("target (")) + 2));
+  };
   const double moved = std::hypot(tx1 - tx0, ty(line[23]) - ty(line[22]));
-  EXPECT_NEAR(moved, 50 * 2 * d * std::tan(0.35) / h, 1e-4 + 1e-3 * moved) << line[22] << "\n" << line[23];
+  EXPECT_NEAR(moved, 50 * 2 * d * std::tan(0.35) / h, 1e-4 + 1e-3 * moved) << line[22] << "\n"
+                                                                           << line[23];
   EXPECT_NEAR(number_after(line[24], "distance ") / d, 0.88 * 0.88, 1e-5) << line[24];
   test::Image im;
   ASSERT_TRUE(read_png(shot.string(), &im.w, &im.h, &im.px)) << out;
   EXPECT_EQ(im.w, 480);
   EXPECT_EQ(im.h, 320);
   fs::remove(shot);
+}
+
+// A run that diverges stops and says why. With the hull started at the ice edge
+// (ship.start_gap = 0) and run.speed_limit = 0.05 m/s, the quick scene's ice passes the limit
+// by t = 0.080 s (`icedem run` with the same keys exits 3 there, at its check after step 1106). The
+// log then reads paused with the reason, and the screenshot carries the banner, drawn in (120, 20,
+// 20) at 92 % over the scene; the control run, the same without the limit, has almost none of that
+// red. The 480 x 320 window gets at least a 300 x 40 px banner, so 5000 px is a safe floor. The
+// window steps a few steps a frame, so the script waits 1000 frames for 1500.
+int banner_pixels(const test::Image& im) {
+  int n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) {
+      const auto c = im.at(x, y);
+      n += c[0] >= 95 && c[0] <= 140 && c[1] <= 45 && c[2] <= 45;
+    }
+  return n;
+}
+
+TEST(Gui, ADivergedRunStopsAndItsBannerSaysWhy) {
+  std::string out;
+  if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path gui = fs::path(ICEDEM_BINARY).parent_path() / "gui" / "icedem-gui";
+  if (!fs::exists(gui)) GTEST_SKIP() << gui << " is not built";
+  const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
+  int red[2] = {0, 0};
+  for (int diverge = 0; diverge < 2; ++diverge) {
+    const fs::path shot =
+        fs::temp_directory_path() / ("icedem_gui_diverge" + std::to_string(diverge) + ".png");
+    fs::remove(shot);
+    const std::string script =
+        "pause; step 1500; wait 1000; screenshot " + shot.string() + "; wait 2";
+    const int rc = test::run(kXvfb + gui.string() + " " + scene + " --set ship.start_gap=0" +
+                                 (diverge ? " --set run.speed_limit=0.05" : "") +
+                                 " --size 480x320 --view top --threads 2 --script '" + script + "'",
+                             &out);
+    ASSERT_EQ(rc, 0) << out;
+    const std::string last = script_line(out, 4);
+    ASSERT_FALSE(last.empty()) << out;
+    if (diverge) {
+      EXPECT_NE(last.find("diverged: particle"), std::string::npos) << last;
+      EXPECT_NE(last.find("above run.speed_limit"), std::string::npos) << last;
+      EXPECT_NE(last.find("paused"), std::string::npos) << last;
+      // Stopped where it diverged: `icedem run` checks at each output row (every 0.02 s) and
+      // stops at 0.080 s; the window checks after each few steps, so a little before.
+      EXPECT_GT(number_after(last, "t = "), 0.06) << last;
+      EXPECT_LE(number_after(last, "t = "), 0.0801) << last;
+    } else {
+      EXPECT_EQ(last.find("diverged"), std::string::npos) << last;
+      EXPECT_GT(number_after(last, "t = "), 0.09)
+          << "the control run gets past that time: " << last;
+    }
+    test::Image im;
+    ASSERT_TRUE(read_png(shot.string(), &im.w, &im.h, &im.px)) << out;
+    red[diverge] = banner_pixels(im);
+    fs::remove(shot);
+  }
+  EXPECT_GT(red[1], 5000) << "no banner";
+  EXPECT_LT(red[0], 500) << "the control run has the banner's red already";
 }
 
 }  // namespace
