@@ -227,8 +227,11 @@ TEST(PhysicsCollision, UnequalSpheresUseEffectiveMass) {
 // Contact forces are equal and opposite and each torque is (its radius) n x F_t, so the
 // total angular momentum about the origin, sum m x x v + I omega, changes only at the rate
 // overlap x |F_t| (the two contact points sit one overlap apart): a part in 1e3 of the spin
-// gained here. The torque on the second sphere is made from the first's as t r_2 / r_1; a
-// wrong ratio (r_1 / r_2) misses by 70 % of the spin this run makes (tried once: 0.227 kg m^2/s).
+// gained here. That sum does not tell which sphere got which radius (swapping them keeps the
+// total), so the test also checks the split: both spins start at zero and every step adds
+// r_k (n x F_t) dt to I_k omega_k, with the same n x F_t, so I_1 w_1 / r_1 = I_2 w_2 / r_2 to
+// rounding. Tried: the gather with the radii swapped still keeps the total (to 1.7e-5) but
+// gives a spin split 9 = (r_2 / r_1)^2 times off.
 TEST(PhysicsCollision, GlancingFrictionalHitOfUnequalSpheresKeepsAngularMomentum) {
   const OneThread one;
   Params p = contacts_only();
@@ -264,6 +267,10 @@ TEST(PhysicsCollision, GlancingFrictionalHitOfUnequalSpheresKeepsAngularMomentum
   std::printf("  angular momentum %.6e -> %.6e kg m^2/s; spin gained %.4e\n", L0, L, spin);
   ASSERT_GT(spin, 1e-3 * std::abs(L0)) << "friction should have spun the spheres";
   EXPECT_NEAR(L, L0, 1e-3 * spin);
+  const Particles& q = sim.particles();
+  const double per_lever[2] = {q.inertia[0] * q.omega[0].z / r1, q.inertia[1] * q.omega[1].z / r2};
+  EXPECT_NEAR(per_lever[0], per_lever[1], 1e-9 * std::abs(per_lever[1]))
+      << "each sphere's torque is its own radius times n x F_t";
 }
 
 // A linear contact's restitution and duration do not depend on the impact speed (the ODE is
