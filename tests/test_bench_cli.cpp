@@ -49,14 +49,20 @@ TEST(BenchCli, SheetWorkloadBreaksBondsInItsTimedStepsAndWritesTheIssuesJsonFiel
   fs::remove_all(dir);
 }
 
-TEST(BenchCli, BadStepsOrThreadCountsAreRefusedWithTheOptionNamed) {
+TEST(BenchCli, BadStepsThreadCountsOrWorkloadsAreRefusedWithTheOptionNamed) {
   const fs::path dir = test::temp_dir("bench-bad");
   const fs::path log = dir / "bench.log";
   for (const auto& [args, option] : {std::pair<std::string, std::string>{"--steps -3", "--steps"},
                                      {"--threads 1,x", "--threads"},
                                      {"--threads 0", "--threads"},
-                                     {"--threads 1,,2", "--threads"}}) {
-    EXPECT_EQ(test::icedem("bench --workloads W1 " + args, log.string()), 2) << args;
+                                     {"--threads 1,,2", "--threads"},
+                                     {"--workloads W4", "W4"},
+                                     {"--workloads W1,", "--workloads"}}) {
+    EXPECT_EQ(test::icedem(std::string("bench ") +
+                               (args.rfind("--workloads", 0) == 0 ? "" : "--workloads W1 ") + args,
+                           log.string()),
+              2)
+        << args;
     EXPECT_NE(test::slurp(log).find(option), std::string::npos) << args << ": " << test::slurp(log);
   }
   fs::remove_all(dir);

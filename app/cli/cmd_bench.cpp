@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/run_setup.h"
 
@@ -157,8 +158,9 @@ int cmd_bench(int argc, char** argv) {
       "N] [--threads LIST]",
       "Fixed workloads: W1 a 100 x 50 x 4 bonded sheet (20,000 spheres, 54,400 bonds) pushed by a\n"
       "rigid wall at 1 m/s; W2 the paper's straight scene at full size with the ship started\n"
-      "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with 1 and 2\n"
-      "threads, R times (the median is reported), each in its own process; each round runs every\n"
+      "inside the ice; W3 the W1 sheet scaled from 1e4 to 1e6 spheres. Each runs with every\n"
+      "--threads count, R times (the median is reported), each in its own process; each round runs "
+      "every\n"
       "thread count in turn, and the speed-up is the median of the rounds' own ratios.");
   args.option("workloads", "LIST", "W1,W2,W3", "workloads to run");
   args.option("repeat", "R", "3", "repetitions of each measurement; the median is reported");
@@ -174,9 +176,31 @@ int cmd_bench(int argc, char** argv) {
     if (repeat < 1) throw ArgError("icedem bench: --repeat must be >= 1");
     const long long steps = args.integer("steps");
     if (steps < 0) throw ArgError("icedem bench: --steps must be >= 0");
+    // Both lists through the sweep's list parser (empty items refused), then checked here.
+    auto items = [](const std::string& option, const std::string& spec) {
+      try {
+        return parse_value_spec(spec);
+      } catch (const ArgError& e) {
+        throw ArgError("icedem bench: --" + option + ": " + e.what());
+      }
+    };
+    bool want[3] = {false, false, false};
+    for (const std::string& w : items("workloads", list)) {
+      if (w != "W1" && w != "W2" && w != "W3")
+        throw ArgError("icedem bench: --workloads: unknown workload '" + w + "' (W1, W2, W3)");
+      want[w[1] - '1'] = true;
+    }
+    std::vector<int> thread_counts;
+    for (const std::string& t : items("threads", args.get("threads"))) {
+      char* end = nullptr;
+      const long v = std::strtol(t.c_str(), &end, 10);
+      if (*end != '\0' || v < 1 || v > 1024)
+        throw ArgError("icedem bench: --threads: '" + t + "' is not a thread count from 1 to 1024");
+      thread_counts.push_back(static_cast<int>(v));
+    }
     std::vector<Workload> work;
-    if (list.find("W1") != std::string::npos) work.push_back(sheet("W1", 100, 50, 2000));
-    if (list.find("W2") != std::string::npos) {
+    if (want[0]) work.push_back(sheet("W1", 100, 50, 2000));
+    if (want[1]) {
       Workload w;
       w.name = "W2";
       w.params = load_scene(args.get("scene"));
@@ -186,31 +210,13 @@ int cmd_bench(int argc, char** argv) {
       w.warmup = 100;
       work.push_back(w);
     }
-    if (list.find("W3") != std::string::npos)
+    if (want[2])
       for (long long n : {10'000LL, 100'000LL, 1'000'000LL}) {
         if (n > args.integer("max-particles")) continue;
         const int ny = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n) / 8.0)));
         work.push_back(
             sheet("W3-" + std::to_string(n), 2 * ny, ny, std::max(20LL, 40'000'000LL / n)));
       }
-    std::vector<int> thread_counts;
-    {
-      const std::string tl = args.get("threads");
-      size_t at = 0;
-      while (at <= tl.size()) {
-        const size_t comma = std::min(tl.find(',', at), tl.size());
-        const std::string item = tl.substr(at, comma - at);
-        char* end = nullptr;
-        const long v = std::strtol(item.c_str(), &end, 10);
-        if (item.empty() || *end != '\0' || v < 1 || v > 1024)
-          throw ArgError(
-              "icedem bench: --threads expects a comma-separated list of thread counts >= 1, got "
-              "'" +
-              tl + "'");
-        thread_counts.push_back(static_cast<int>(v));
-        at = comma + 1;
-      }
-    }
     if (steps > 0)
       for (auto& w : work) w.steps = steps;
     json all = json::array();
