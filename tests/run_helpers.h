@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/csv.h"
+
 namespace icedem::test {
 
 // True when the suite runs under the sanitizers (scripts/test-sanitize.sh sets
@@ -48,13 +50,13 @@ inline std::string exact(double x) {
   return buf;
 }
 
-// A CSV file of numbers with a header row (energy.csv, forces.csv), its columns found by
-// name so that a new column cannot shift them.
+// A CSV file of numbers with a header row (energy.csv, forces.csv), read by cli::read_csv,
+// its columns found by name so that a new column cannot shift them.
 struct Csv {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;  // the rows with one number per column
   bool finite = true;     // no cell that is not a finite number, and no row of another length
-  std::string first_bad;  // "file: 'line'" of the first row that made `finite` false
+  std::string first_bad;  // "file: row k" of the first row that made `finite` false
   size_t col(const std::string& name) const {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) throw std::runtime_error("no column '" + name + "' in the CSV header");
@@ -64,23 +66,25 @@ struct Csv {
 
 inline Csv read_csv(const std::filesystem::path& p) {
   Csv c;
-  std::istringstream in(slurp(p));
-  std::string line, cell;
-  if (std::getline(in, line))
-    for (std::istringstream s(line); std::getline(s, cell, ',');) c.names.push_back(cell);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
+  cli::Csv text;
+  if (!cli::read_csv(p, &text)) {
+    c.finite = false;
+    c.first_bad = p.filename().string() + ": missing or no header";
+    return c;
+  }
+  c.names = text.header;
+  for (size_t k = 0; k < text.rows.size(); ++k) {
+    const auto& cells = text.rows[k];
     std::vector<double> v;
-    bool ok = true;
-    for (std::istringstream s(line); std::getline(s, cell, ',');) {
+    bool ok = cells.size() == c.names.size();
+    for (const std::string& cell : cells) {
       char* end = nullptr;
       v.push_back(std::strtod(cell.c_str(), &end));
-      ok = ok && end != cell.c_str() && std::isfinite(v.back());
+      ok = ok && end != cell.c_str() && *end == '\0' && std::isfinite(v.back());
     }
-    ok = ok && v.size() == c.names.size();
-    if (!ok && c.finite) c.first_bad = p.filename().string() + ": '" + line + "'";
+    if (!ok && c.finite) c.first_bad = p.filename().string() + ": row " + std::to_string(k + 1);
     c.finite = c.finite && ok;
-    if (v.size() == c.names.size()) c.rows.push_back(std::move(v));
+    if (cells.size() == c.names.size()) c.rows.push_back(std::move(v));
   }
   return c;
 }

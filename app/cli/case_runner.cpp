@@ -22,6 +22,7 @@
 
 #include "analysis/hull_waterline.h"
 #include "analysis/statistics.h"
+#include "cli/csv.h"
 #include "analysis/lindqvist.h"
 #include "analysis/riska.h"
 #include "cli/args.h"
@@ -173,31 +174,19 @@ void window(const json& w, double* t0, double* t1) {
 static std::vector<double> steady_resistance(const std::string& case_dir, double t0, double t1) {
   std::vector<double> out;
   if (!std::isfinite(t0) || !std::isfinite(t1)) return out;
-  std::ifstream in(fs::path(case_dir) / "forces.csv");
-  std::string line;
-  if (!std::getline(in, line)) return out;
-  // The columns by their names in RunRecorder's header, so a new column cannot shift them.
-  auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::istringstream ss(l);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    return cells;
-  };
-  const std::vector<std::string> names = split(line);
-  const auto col = [&](const char* name) {
-    return static_cast<size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  const size_t ct = col("t"), cr = col("resistance");
-  if (ct >= names.size() || cr >= names.size()) return out;  // not a forces.csv: no samples
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != names.size()) continue;  // a torn last row
+  Csv c;
+  if (!read_csv(fs::path(case_dir) / "forces.csv", &c)) return out;
+  const int ct = c.col("t"), cr = c.col("resistance");
+  if (ct < 0 || cr < 0) return out;  // not a forces.csv: no samples
+  auto number = [](const std::string& cell, double* v) {
     char* end = nullptr;
-    const double t = std::strtod(cells[ct].c_str(), &end);
-    if (*end != '\0') continue;
-    const double r = std::strtod(cells[cr].c_str(), &end);
-    if (*end != '\0') continue;
-    if (t >= t0 && t <= t1) out.push_back(r);
+    *v = std::strtod(cell.c_str(), &end);
+    return end != cell.c_str() && *end == '\0';
+  };
+  for (const auto& row : c.rows) {
+    double t = 0, r = 0;
+    if (row.size() != c.header.size()) continue;  // a torn last row
+    if (number(row[ct], &t) && number(row[cr], &r) && t >= t0 && t <= t1) out.push_back(r);
   }
   return out;
 }
