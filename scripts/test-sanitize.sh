@@ -7,8 +7,10 @@
 # for the window binary alone (tests/render/test_gui.cpp says why). Debian's ImGui GL loader is
 # built without UBSan's bounds check (app/render/CMakeLists.txt says why).
 # ICEDEM_TEST_SHORT=1 makes the three longest run-based tests (the energy budget pair and the
-# determinism test) simulate less time, with the same assertions, so the pass fits in CI;
-# the normal build (scripts/test.sh) runs them at full length.
+# determinism test) simulate less time, with the same assertions, and the virtual laboratory's
+# and calibration's longest tests run fewer cases (fewer layers, no random packing, which
+# takes 12 realisations) or, for the compressive-strength calibration, skip; so the pass fits
+# in CI. The normal build (scripts/test.sh) runs them all at full length.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DICEDEM_FRONTEND=ON -DICEDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo

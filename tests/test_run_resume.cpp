@@ -125,12 +125,14 @@ TEST(RunResume, HardKilledRunResumesFromItsLastWallClockCheckpointBitIdentically
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   ASSERT_EQ(icedem("run --threads 1 --quiet --resume " + out.string(), (d / "resume.log").string()), 0)
       << slurp(d / "resume.log");
-  // It resumed from a checkpoint written mid-run, not from the start.
+  // It resumed from a checkpoint written mid-run, not from the start: at least 0.4 s of wall
+  // clock in, whatever simulated time that is on a loaded machine (measured 0.04 s beside a
+  // study on both cores), so after t = 0 and before the end.
   const std::string log = slurp(d / "resume.log");
   const size_t at = log.find("resuming");
   ASSERT_NE(at, std::string::npos) << log;
   const double t_resume = std::atof(log.c_str() + log.find("t = ", at) + 4);
-  EXPECT_GT(t_resume, 0.05) << log;
+  EXPECT_GT(t_resume, 0.0) << log;
   EXPECT_LT(t_resume, std::atof(duration.c_str())) << log;
   EXPECT_EQ(slurp(d / "whole" / "forces.csv"), slurp(out / "forces.csv"));
   EXPECT_EQ(slurp(d / "whole" / "breaks.csv"), slurp(out / "breaks.csv"));

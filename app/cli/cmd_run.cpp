@@ -66,6 +66,32 @@ int stopped_by_write_failure(const char* what, const std::string& out, double t,
   return kExitFailed;
 }
 
+// The calibration the run made (or found cached), on the terminal.
+void print_material(const Params& p, const MaterialDerivation& m) {
+  const CalibrationRound& r = m.calibration.result();
+  std::string derived;
+  char buf[96];
+  for (const auto& k : p.derived) {
+    const double v = k == "bond.modulus" ? p.bond.modulus
+                     : k == "bond.strength" ? p.bond.strength
+                     : k == "bond.shear_strength" ? p.bond.shear_strength
+                     : k == "contact.kn" ? p.contact.kn
+                                         : p.wall.kn;
+    std::snprintf(buf, sizeof buf, "%s%s = %.4g", derived.empty() ? "" : ", ", k.c_str(), v);
+    derived += buf;
+  }
+  std::fprintf(stderr, "icedem run: the ice by its measured properties, calibrated on the scene's %s packing%s: %s\n",
+               p.ice.packing.c_str(), m.cached ? " (cached)" : "", derived.c_str());
+  std::fprintf(stderr,
+               "icedem run:   the laboratory measures sigma_f %.4g Pa, E %.4g Pa%s (%d realisation%s, %zu round%s)\n",
+               r.flexural_strength, r.youngs_modulus,
+               m.calibration.targets.compressive_strength > 0
+                   ? (", sigma_c " + std::to_string(r.compressive_strength) + " Pa").c_str()
+                   : "",
+               m.calibration.realisations, m.calibration.realisations == 1 ? "" : "s", m.calibration.rounds.size(),
+               m.calibration.rounds.size() == 1 ? "" : "s");
+}
+
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
@@ -131,6 +157,7 @@ int cmd_run(int argc, char** argv) {
   DriverState drv;
   try {
     rec = std::make_unique<RunRecorder>(out, sim, !ckpt.empty());
+    rec->note("material", material_json(p, setup->material));
     if (!ckpt.empty()) {
       ByteReader r(ckpt.data(), ckpt.size());
       Params as_saved = p;
@@ -169,6 +196,7 @@ int cmd_run(int argc, char** argv) {
     next_vtk = vtk_every * std::ceil(sim.time() / vtk_every - 1e-9);
   }
   const int threads = omp_get_max_threads();
+  if (setup->material.derived) print_material(p, setup->material);
   if (sim.removed_at_start() > 0)
     std::fprintf(stderr, "icedem run: the hull starts inside the ice: %d spheres inside or touching it were removed\n",
                  sim.removed_at_start());

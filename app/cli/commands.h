@@ -17,5 +17,7 @@ int cmd_sweep(int argc, char** argv);   // cmd_sweep.cpp
 int cmd_report(int argc, char** argv);  // cmd_report.cpp
 int cmd_study(int argc, char** argv);   // cmd_study.cpp
 int cmd_bench(int argc, char** argv);   // cmd_bench.cpp
+int cmd_lab(int argc, char** argv);     // cmd_lab.cpp
+int cmd_calibrate(int argc, char** argv);  // cmd_calibrate.cpp
 
 }  // namespace icedem::cli

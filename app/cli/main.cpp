@@ -22,6 +22,8 @@ const Command kCommands[] = {
     {"bench", icedem::cli::cmd_bench, "fixed benchmark workloads: particle-steps per second, memory"},
     {"scene", icedem::cli::cmd_scene, "check a scene and print derived quantities; list every key"},
     {"hull", icedem::cli::cmd_hull, "generate the parametric icebreaker hull as an OBJ file"},
+    {"lab", icedem::cli::cmd_lab, "the virtual ice laboratory: bending, cantilever or compression test of the scene's ice"},
+    {"calibrate", icedem::cli::cmd_calibrate, "bond micro-parameters that reproduce measured ice properties"},
 };
 
 void usage(FILE* out) {

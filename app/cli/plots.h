@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace icedem {
+class Simulation;
+}
+
 namespace icedem::cli {
 
 struct Curve {
@@ -58,5 +62,12 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
 // or does not have pressure_pa.size() triangles.
 bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
                           const std::string& path, int w, int h, std::string* error);
+
+// Draws a simulation's current state (the laboratory's failed specimen) through the one
+// renderer, coloured by bond damage, broken bonds flashing, framed by the named view (see
+// `icedem render --view`), with `title` written on it, as a w x h PNG. False and *error in a
+// headless build or on a context or write failure.
+bool render_state_png(Simulation& sim, const std::string& view, const std::string& title, const std::string& path,
+                      int w, int h, std::string* error);
 
 }  // namespace icedem::cli

@@ -114,6 +114,30 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
   return true;
 }
 
+bool render_state_png(Simulation& sim, const std::string& view, const std::string& title, const std::string& path,
+                      int w, int h, std::string* error) {
+  if (!render::is_view_name(view)) {
+    *error = "unknown view '" + view + "'; valid views: " + render::view_names_joined();
+    return false;
+  }
+  auto canvas = render::OffscreenCanvas::create(w, h, error);
+  if (!canvas) return false;
+  const StateView v = sim.view();
+  render::Camera cam;
+  render::named_view(view, render::scene_bounds(v), double(w) / h, &cam);
+  render::RenderOptions opt;
+  render::FrameCaption cap;
+  cap.title = title;
+  cap.view = view;
+  cap.time = v.time;
+  cap.bonds_total = sim.bonds_total();
+  cap.bonds_broken = sim.bonds_broken();
+  canvas->begin();
+  const render::FrameInfo info = canvas->draw_scene(v, cam, opt);
+  render::draw_frame_overlay(canvas->overlay(), w, h, cap, info, opt.field);
+  return canvas->end_png(path, error);
+}
+
 bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
                           const std::string& path, int w, int h, std::string* error) {
   TriMesh mesh;

@@ -31,4 +31,10 @@ bool render_hull_load_map(const std::string&, const std::vector<double>&, const 
   return false;
 }
 
+bool render_state_png(Simulation&, const std::string&, const std::string&, const std::string&, int, int,
+                      std::string* error) {
+  *error = kReason;
+  return false;
+}
+
 }  // namespace icedem::cli

@@ -9,6 +9,12 @@ std::unique_ptr<RunSetup> make_run_setup(const Params& params) {
   s->params = params;
   try {
     validate(s->params);
+    // The ice by its measured properties: the bond parameters that reproduce them.
+    try {
+      s->material = derive_material(s->params);
+    } catch (const CalibrationError& e) {
+      throw SetupError("key '" + e.key + "': " + e.what());
+    }
     // Refuse a scene that cannot fit before anything is allocated.
     if (const std::string m = check_memory(s->params, available_memory_bytes()); !m.empty()) throw SetupError(m);
     if (s->params.ship.enabled) s->hull = load_mesh(hull_path(s->params));
@@ -21,6 +27,18 @@ std::unique_ptr<RunSetup> make_run_setup(const Params& params) {
     throw SetupError(e.what());
   }
   return s;
+}
+
+Params material_params(const std::string& scene, const std::vector<std::string>& overrides, MaterialDerivation* m) {
+  try {
+    Params p = load_scene(scene, overrides);
+    *m = derive_material(p);
+    return p;
+  } catch (const SceneError& e) {
+    throw SetupError(e.what());
+  } catch (const CalibrationError& e) {
+    throw SetupError("key '" + e.key + "': " + e.what());
+  }
 }
 
 std::unique_ptr<RunSetup> make_run_setup(const std::string& scene, const std::vector<std::string>& overrides) {

@@ -322,13 +322,15 @@ int main(int argc, char** argv) {
     }
 
     // Scripted actions: one a frame once the first snapshot is drawn; `wait N` idles N frames.
-    // Each logs the state seen when it is taken (the effects of the earlier ones included).
+    // Each logs the state seen when it is taken (the effects of the earlier ones included): an
+    // action waits until the steps, advance or rebuild asked before it are done, however long a
+    // loaded machine takes for them.
     std::string shot_request;
     bool script_done = false;
     if (!script.empty() && have_snap && cam_set) {
       if (wait_frames > 0) {
         --wait_frames;
-      } else if (next_action < script.size()) {
+      } else if (next_action < script.size() && !st.busy) {
         const gui::ScriptAction& a = script[next_action++];
         std::string failed;
         if (a.verb == "play") {

@@ -80,6 +80,9 @@ Status SimRunner::status() {
   std::lock_guard<std::mutex> lk(mu_);
   Status s = status_;
   s.playing = playing_;
+  // The runner thread's own test for work to do (run()), less playing: it ends by itself.
+  s.busy = pending_build_ ||
+           (status_.loaded && !status_.diverged && (steps_requested_ > 0 || advance_to_ > status_.time));
   return s;
 }
 

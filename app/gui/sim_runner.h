@@ -34,6 +34,7 @@ struct Status {
   bool lagging = false;       // cannot keep up with the requested speed
   int particles = 0, bonds_total = 0, bonds_broken = 0;
   long long steps = 0;
+  bool busy = false;          // a build, or requested steps or advance, still to run
   Params params;              // of the loaded simulation
 };
 

@@ -36,7 +36,10 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   if (ec) throw OutputError(path + ": cannot rename into place: " + ec.message());
 }
 
-double sheet_modulus(const Params& p) { return p.bond.modulus * kPi * p.bond.radius_ratio * p.bond.radius_ratio / 4; }
+double sheet_modulus(const Params& p) {
+  if (p.ice.youngs_modulus > 0) return p.ice.youngs_modulus;  // calibrated to it
+  return p.bond.modulus * kPi * p.bond.radius_ratio * p.bond.radius_ratio / 4;
+}
 
 analysis::RunStages plan_stages(const Simulation& sim) {
   const Params& p = sim.params();
@@ -283,6 +286,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
                       {"part_step_residual_j", ev.part_j}, {"part_step_t", ev.part_t_s},
                       {"step_residuals_j", parts_j}});
   }
+  for (const auto& [key, text] : notes_) j[key] = json::parse(text);
   j["checkpoints"] = {{"written", checkpoints_},
                       {"seconds", checkpoint_seconds_},
                       {"seconds_each", checkpoints_ > 0 ? checkpoint_seconds_ / checkpoints_ : 0.0},

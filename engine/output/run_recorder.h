@@ -37,8 +37,10 @@ struct ForceRow {
 // its first zero), leaving after that.
 analysis::RunStages plan_stages(const Simulation& sim);
 
-// Effective Young's modulus of the bonded simple cubic sheet (Pa): a cell of side d carries
-// one bond of axial stiffness E_b A / d, so E = E_b A / d^2 = E_b pi lambda^2 / 4.
+// Young's modulus of the sheet (Pa): ice.youngs_modulus when the scene gives it (the bonds are
+// calibrated to it); else the bonded simple cubic lattice's, whose cell of side d carries one
+// bond of axial stiffness E_b A / d, so E = E_b A / d^2 = E_b pi lambda^2 / 4 (for hcp and
+// random packings this is an estimate: `icedem lab` measures it).
 double sheet_modulus(const Params& p);
 
 class RunRecorder {
@@ -66,6 +68,8 @@ class RunRecorder {
   // restored rows again into forces.csv and energy.csv, exactly as they were first written.
   void save(ByteWriter& w) const;
   void restore(ByteReader& r);
+  // An extra summary.json field, given as JSON text (the material's derivation).
+  void note(const std::string& key, const std::string& json_text) { notes_.emplace_back(key, json_text); }
   // A checkpoint was written: its wall time (s) and size (bytes), for summary.json (this
   // session's checkpoints only: a resumed run counts its own).
   void book_checkpoint(double seconds, double bytes) {
@@ -85,6 +89,7 @@ class RunRecorder {
   void emit(const ForceRow& row, const Energy& e);
   analysis::RunStages stages_;
   analysis::EnergyWatch watch_;
+  std::vector<std::pair<std::string, std::string>> notes_;
   int checkpoints_ = 0;
   double checkpoint_seconds_ = 0, checkpoint_bytes_ = 0;
   bool steady_started_ = false, steady_done_ = false;

@@ -1,10 +1,11 @@
 // Shared by tests/test_fuzz_scene.cpp and tests/test_fuzz_mesh.cpp: a deterministic
 // mutator (byte flips, insertions, deletions, truncation, splicing, huge numbers,
 // NaN/inf, deep nesting, very long lines) and a runner that feeds one input to a reader
-// in a forked child, so a crash, a hang (alarm) or a huge allocation (address-space
+// in a forked child, so a crash, a hang (its CPU-time budget spent) or a huge allocation (address-space
 // limit, not under AddressSanitizer) shows up as an outcome instead of killing the suite.
 #pragma once
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -199,6 +201,26 @@ inline const char* outcome_name(Outcome o) {
   return "?";
 }
 
+// The time budget of one input in a child: `seconds` of the child's own CPU time (SIGPROF),
+// so a loaded machine (other tests, a study beside them) does not make a slow-but-finite input
+// look hung, with a wall-clock alarm at ten times that as the backstop for an input that
+// blocks without using the CPU (SIGALRM). Both count as a hang.
+inline void arm_time_budget(unsigned seconds) {
+  itimerval cpu{};
+  cpu.it_value.tv_sec = static_cast<time_t>(seconds);
+  setitimer(ITIMER_PROF, &cpu, nullptr);
+  alarm(10 * seconds);
+}
+inline bool hung(int status) {
+  return WIFSIGNALED(status) && (WTERMSIG(status) == SIGPROF || WTERMSIG(status) == SIGALRM);
+}
+// The child's CPU time so far (s), the measure of an input's cost here.
+inline double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Runs `body` in a forked child. body returns 0 accepted, 1 rejected with a message,
 // 2 empty message, 3 other exception. The child is killed after `seconds` and limited to
 // `max_bytes` of address space (0 = no limit; ignored under AddressSanitizer).
@@ -207,7 +229,7 @@ inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, 
   const pid_t pid = fork();
   if (pid < 0) return body() == 0 ? Outcome::kAccepted : Outcome::kRejected;  // cannot fork: run here
   if (pid == 0) {
-    alarm(seconds);
+    arm_time_budget(seconds);
 #if !defined(__SANITIZE_ADDRESS__)
     if (max_bytes) {
       rlimit r{max_bytes, max_bytes};
@@ -232,7 +254,7 @@ inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, 
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (std::getenv("ICEDEM_FUZZ_DEBUG")) std::fprintf(stderr, "child status %d signaled %d sig %d exit %d\n", status, WIFSIGNALED(status), WIFSIGNALED(status) ? WTERMSIG(status) : 0, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-  if (WIFSIGNALED(status)) return WTERMSIG(status) == SIGALRM ? Outcome::kHang : Outcome::kCrash;
+  if (WIFSIGNALED(status)) return hung(status) ? Outcome::kHang : Outcome::kCrash;
   switch (WEXITSTATUS(status)) {
     case 10: return Outcome::kAccepted;
     case 11: return Outcome::kRejected;
@@ -244,10 +266,10 @@ inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, 
 }
 
 // Runs body(k) for k in [0, n) in forked children, many inputs per child: the child
-// reports each result through a pipe, so when it crashes or hangs (alarm after `seconds`
+// reports each result through a pipe, so when it crashes or hangs (its `seconds` of CPU time spent
 // on one input) the parent knows the input, records it and starts a new child after it.
 // body returns 0 accepted, 1 rejected with a message, 2 empty message, 3 other exception.
-// `seconds_out`, when given, receives each input's run time (s).
+// `seconds_out`, when given, receives each input's CPU time (s).
 inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>& body, unsigned seconds,
                                       unsigned long long max_bytes, std::vector<double>* seconds_out = nullptr) {
   std::vector<Outcome> out(n, Outcome::kCrash);
@@ -270,8 +292,8 @@ inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>
       (void)max_bytes;
 #endif
       for (size_t k = start; k < n; ++k) {
-        alarm(seconds);
-        const auto t0 = std::chrono::steady_clock::now();
+        arm_time_budget(seconds);
+        const double t0 = cpu_seconds();
         unsigned char rc = 13;
         try {
           rc = static_cast<unsigned char>(10 + body(k));
@@ -282,7 +304,7 @@ inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>
         }
         unsigned char msg[1 + sizeof(double)];
         msg[0] = rc;
-        const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double sec = cpu_seconds() - t0;
         std::memcpy(msg + 1, &sec, sizeof sec);
         if (write(fd[1], msg, sizeof msg) != static_cast<ssize_t>(sizeof msg)) _exit(99);
       }
@@ -316,7 +338,7 @@ inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     if (k < n) {  // the child died on input k
-      out[k] = WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM ? Outcome::kHang : Outcome::kCrash;
+      out[k] = hung(status) ? Outcome::kHang : Outcome::kCrash;
       ++k;
     }
     start = k;

@@ -1,0 +1,176 @@
+// `icedem lab SCENE --test three-point-bending|cantilever|compression`: the virtual ice
+// laboratory (lab/lab_test.h). Cuts a specimen from the scene's packing at its particle size,
+// loads it as the standard test does and writes the load-displacement curve (curve.csv,
+// curve.png), the measured strength and modulus (lab.json) and a picture of the failed
+// specimen (specimen.png, drawn by the renderer).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/plots.h"
+#include "cli/run_setup.h"
+#include "lab/lab_test.h"
+#include "sim/simulation.h"
+
+namespace icedem::cli {
+namespace fs = std::filesystem;
+
+nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o) {
+  const bool compression = r.test == LabTest::kCompression;
+  nlohmann::json j;
+  j["test"] = lab_test_name(r.test);
+  j[compression ? "compressive_strength" : "flexural_strength"] = r.strength;
+  j["youngs_modulus"] = r.modulus;
+  j["peak_force"] = r.peak_force;
+  j["specimen"] = {{"length_m", r.length},
+                   {"width_m", r.width},
+                   {"thickness_m", r.thickness},
+                   {compression ? "gauge_m" : "lever_m", compression ? 0.6 * r.length : r.lever},
+                   {"angle_deg", o.angle_deg}};
+  j["loading_rate_m_per_s"] = r.rate;
+  j["packing"] = p.ice.packing;
+  j["particles"] = r.particles;
+  j["bonds"] = r.bonds;
+  j["bonds_broken"] = r.bonds_broken;
+  j["dt"] = r.dt;
+  j["steps"] = r.steps;
+  j["wall_seconds"] = r.wall_seconds;
+  return j;
+}
+
+std::string lab_curve_csv(const LabResult& r) {
+  std::string out = r.test == LabTest::kCompression ? "t,displacement,shortening,force\n"
+                                                    : "t,displacement,deflection,force\n";
+  char buf[128];
+  for (size_t k = 0; k < r.t.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g,%.9g\n", r.t[k], r.displacement[k],
+                  r.deflection[k], r.force[k]);
+    out += buf;
+  }
+  return out;
+}
+
+Chart lab_chart(const std::vector<LabResult>& results, const std::string& title) {
+  Chart c;
+  c.title = title;
+  const bool compression = !results.empty() && results[0].test == LabTest::kCompression;
+  c.x_label =
+      compression ? "shortening of the gauge (mm)" : "the beam's own deflection at the load (mm)";
+  c.y_label = "load (kN)";
+  c.y_include_zero = true;
+  for (size_t k = 0; k < results.size(); ++k) {
+    Curve cv;
+    cv.name = results.size() == 1 ? "load" : "realisation " + std::to_string(k);
+    for (size_t i = 0; i < results[k].t.size(); ++i) {
+      cv.x.push_back(1e3 * results[k].deflection[i]);
+      cv.y.push_back(1e-3 * results[k].force[i]);
+    }
+    c.curves.push_back(std::move(cv));
+  }
+  return c;
+}
+
+int cmd_lab(int argc, char** argv) {
+  Args args("icedem lab",
+            "icedem lab SCENE --test three-point-bending|cantilever|compression [--out DIR]",
+            "The virtual ice laboratory: cuts a specimen from SCENE's packing at its particle size "
+            "and loads\n"
+            "it as the standard test does (three-point bending and compression dry and free of "
+            "gravity, the\n"
+            "cantilever floating in situ). Writes curve.csv, curve.png, lab.json (strength and "
+            "modulus, Pa)\n"
+            "and specimen.png into DIR. A scene that gives the ice by its measured properties is "
+            "calibrated\n"
+            "first (as icedem run does). Exit codes: 0 done, 2 bad input.");
+  args.positional("SCENE", "scene file (TOML)");
+  args.option("test", "NAME", "", "three-point-bending, cantilever or compression");
+  args.option("out", "DIR", "out/lab-<test>", "output folder");
+  args.option("set", "KEY=VALUE", "", "override a scene key", true);
+  args.option("angle", "DEG", "0", "the specimen's axis against the cover's x axis (anisotropy)");
+  args.option("length", "M", "standard",
+              "specimen length (m): the span plus 2 h, the free length, or the prism's length");
+  args.option("width", "M", "standard", "specimen width (m); standard max(2 h, 8 d)");
+  args.option("seed-offset", "N", "0", "random packing: use the realisation ice.seed + N");
+  LabOptions o;
+  std::string out;
+  Params p;
+  MaterialDerivation mat;
+  try {
+    if (!args.parse(argc, argv)) return kExitOk;
+    if (!parse_lab_test(args.get("test"), &o.test))
+      throw ArgError(
+          "icedem lab: --test must be three-point-bending, cantilever or compression (got '" +
+          args.get("test") + "')");
+    o.angle_deg = args.number("angle");
+    if (args.has("length")) o.length = args.number("length");
+    if (args.has("width")) o.width = args.number("width");
+    if (args.has("length") && !(o.length > 0))
+      throw ArgError("icedem lab: --length must be > 0 (m)");
+    if (args.has("width") && !(o.width > 0)) throw ArgError("icedem lab: --width must be > 0 (m)");
+    o.seed_offset = args.integer("seed-offset");
+    out = args.has("out") ? args.get("out") : std::string("out/lab-") + lab_test_name(o.test);
+    p = material_params(args.get("SCENE"), args.all("set"), &mat);
+  } catch (const ArgError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const SetupError& e) {
+    std::fprintf(stderr, "icedem lab: %s\n", e.what());
+    return kExitBadInput;
+  }
+  LabResult r;
+  std::string picture_error;
+  const std::string picture = (fs::path(out) / "specimen.png").string();
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::fprintf(stderr, "icedem lab: %s: cannot create the output folder\n", out.c_str());
+    return kExitBadInput;
+  }
+  try {
+    r = run_lab_test(p, o, [&](Simulation& sim) {
+      char title[160];
+      std::snprintf(title, sizeof title, "%s, %s packing: after failure", lab_test_name(o.test),
+                    p.ice.packing.c_str());
+      if (!render_state_png(sim, "overview", title, picture, 1280, 720, &picture_error))
+        fs::remove(picture, ec);
+    });
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "icedem lab: %s: %s\n", args.get("SCENE").c_str(), e.what());
+    return kExitBadInput;
+  }
+  nlohmann::json j = lab_json(p, r, o);
+  if (mat.derived) j["material"] = nlohmann::json::parse(material_json(p, mat));
+  {
+    std::ofstream f(fs::path(out) / "lab.json");
+    f << j.dump(2) << "\n";
+    std::ofstream c(fs::path(out) / "curve.csv");
+    c << lab_curve_csv(r);
+    if (!f || !c) {
+      std::fprintf(stderr, "icedem lab: %s: cannot write the results\n", out.c_str());
+      return kExitFailed;
+    }
+  }
+  std::string chart_error;
+  if (!write_chart_png(
+          lab_chart({r}, std::string(lab_test_name(o.test)) + " (" + p.ice.packing + " packing)"),
+          (fs::path(out) / "curve.png").string(), 900, 560, &chart_error))
+    std::fprintf(stderr, "icedem lab: no curve.png: %s\n", chart_error.c_str());
+  if (!picture_error.empty())
+    std::fprintf(stderr, "icedem lab: no specimen.png: %s\n", picture_error.c_str());
+  const bool compression = o.test == LabTest::kCompression;
+  std::printf(
+      "%s: %s %.4g MPa, Young's modulus %.4g GPa (peak load %.4g kN; specimen %.3g x %.3g x %.3g "
+      "m, %d particles, "
+      "%d of %d bonds broken, %.1f s)\nresults in %s\n",
+      lab_test_name(o.test), compression ? "compressive strength" : "flexural strength",
+      r.strength / 1e6, r.modulus / 1e9, r.peak_force / 1e3, r.length, r.width, r.thickness,
+      r.particles, r.bonds_broken, r.bonds, r.wall_seconds, out.c_str());
+  return kExitOk;
+}
+
+}  // namespace icedem::cli

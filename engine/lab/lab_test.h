@@ -1,0 +1,81 @@
+// The virtual ice laboratory (issue 13): a specimen cut from the scene's own packing, at its
+// particle size, loaded as the standard tests load ice, and its strength and modulus measured
+// the way those tests report them.
+//
+// Widths are b = max(2 h, 8 d), d the (mean) particle diameter: at least eight particles across
+// (a beam of one random layer two particles wide scatters by 50 % between realisations; eight
+// wide, by 11 %).
+//   three-point bending (laboratory, dry, no gravity): a beam of thickness h (the ice's),
+//     width b, on two rollers a span L = 12 h apart, with h overhanging each; a roller
+//     presses mid-span down. Span over depth 12 keeps the shear deflection of a beam with
+//     E / G near 2.6 to about 2 % (Timoshenko). sigma_f = 3 P L / (2 b h^2) (6 P a a' / (L b h^2)
+//     when the roller, seated on a particle, is at a and a' from the supports); E from the slope
+//     of P against the beam's own deflection: P L^3 / (48 E I) at mid-span, I = b h^3/12.
+//   cantilever (in situ, floating, gravity and water on): a beam of width b and free length
+//     8 h from a clamped root (2 h of the cover held fixed); a roller presses down h / 2 from
+//     the free end, L = 7.5 h from the root. sigma_f = 6 P L / (b h^2); E from P L^3 / (3 E I)
+//     against the load point's deflection relative to the root. The water under the beam adds
+//     a foundation, so this E reads high by the buoyancy's share (small while L << l_c).
+//   compression (laboratory, dry): a prism of thickness h, width b and length 2.5 b (the
+//     length over width recommended for ice compression specimens by the IAHR working group,
+//     Schwarz et al. 1981, Cold Reg. Sci. Technol. 4:245), loaded in its plane along its length
+//     between two platens closing at a constant rate. sigma_c = P / (b h); E from the slope of
+//     stress against the strain of the middle 60 % of the length (an extensometer, free of
+//     the platens' seat).
+// The beams' deflection is fitted over all their free particles to beam theory's shape plus a
+// rigid motion (lab_test.cpp says how), so a particle pressed in under a roller weighs little.
+// The rollers and platens are rows of overlapping fixed spheres of diameter h, each seated on
+// the specimen where it meets it (one random layer's surface is uneven), moved at a prescribed
+// speed. Loading rate: the loaders move so that the elastic estimate of failure comes after
+// 10 periods of the specimen's lowest mode (LabOptions::periods), ramped up over the first two
+// periods: quasi-static, as the rate test shows (LabTest.*). Field beams fail in about a
+// second; these in 0.1 to 2 s. The load is its mean over each 1 % of that time; the peak
+// before it first falls below half of it is the failure load.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/vec3.h"
+
+namespace icedem {
+
+class Simulation;
+
+enum class LabTest { kThreePointBending, kCantilever, kCompression };
+bool parse_lab_test(const std::string& name, LabTest* test);
+const char* lab_test_name(LabTest test);
+
+struct LabOptions {
+  LabTest test = LabTest::kThreePointBending;
+  double angle_deg = 0;          // the specimen's axis against the cover's x axis (anisotropy)
+  double length = 0, width = 0;  // m, overrides of the standard specimen (0 = standard)
+  int seed_offset = 0;           // random packing: realisation ice.seed + seed_offset
+  double periods =
+      10;  // the elastic estimate of failure comes after this many periods of the lowest mode
+};
+
+struct LabResult {
+  LabTest test;
+  // The specimen (m): its length along the load path, width and thickness; the span or
+  // lever arm L of the strength formula.
+  double length = 0, width = 0, thickness = 0, lever = 0;
+  double rate = 0;  // m/s, the loaders' speed
+  int particles = 0, bonds = 0, bonds_broken = 0;
+  double dt = 0, wall_seconds = 0;
+  long long steps = 0;
+  double peak_force = 0;  // N
+  double strength = 0;    // Pa: flexural (bending tests) or compressive
+  double modulus = 0;     // Pa, from the elastic slope
+  // The load-displacement curve, one sample per 1 % of the estimated failure time.
+  std::vector<double> t, displacement, deflection, force;  // s, m (loader), m (specimen's own), N
+};
+
+// Runs one test on the scene's packing and bond parameters. `at_end`, when given, sees the
+// simulation at the end (the picture of the failed specimen). Throws std::invalid_argument
+// naming the problem: a specimen smaller than its particles, a packing it cannot be cut from.
+LabResult run_lab_test(const Params& scene, const LabOptions& options,
+                       const std::function<void(Simulation&)>& at_end = {});
+
+}  // namespace icedem
