@@ -94,13 +94,14 @@ TEST(Lab, BendingOverAxialModulusOnNCubicLayersFollowsOneMinusAQuarterOverNSquar
   }
 }
 
-// A brittle elastic specimen without gravity has no scale of stress but the bond strength:
-// doubling bond.strength and bond.shear_strength doubles the flexural strength (the loading
-// rate doubles with them, so the test is the same in units of the beam's period). The beam
-// fails when the first bond of the critical section breaks: exactly proportional, to 1 % (the
-// load is read at whole steps, about 1e4 to the failure). The compressive strength is not
-// proportional on one layer (README: 1.79 times for twice the bond strength): the prism also
-// fails by buckling out of its plane, whose stress the bond strength does not set.
+// Without gravity, a specimen that is linear elastic until its bonds reach their strength
+// carries loads in proportion to its displacements, and every bond's stress reaches its
+// strength at a displacement in proportion to that strength: doubling bond.strength and
+// bond.shear_strength doubles the failure load (the loading rate doubles with them, so the
+// test is the same in units of the beam's period). Bound 1 %: the load is the mean over
+// sample intervals of 1 % of the failure time, and contacts that open or close are the only
+// nonlinearity. The compressive strength need not be proportional: a prism can also buckle
+// out of its plane, at a stress the bond strength does not set.
 TEST(Lab, FlexuralStrengthIsProportionalToTheBondStrengthAtAFixedPacking) {
   Params p = cubic(1, 1.0);
   const double s1 = test(p, LabTest::kThreePointBending).strength;
@@ -125,8 +126,8 @@ TEST(Lab, FlexuralStrengthDoesNotDependOnTheLoadingRate) {
 
 // The floating cantilever (in situ) reads the same flexural strength as the dry beam within
 // 10 %: the water adds a foundation under the 4.5 m beam, whose characteristic length is
-// about 9 m, which takes a few per cent of the root moment; the load that first breaks a bond
-// at the root is the failure load in both.
+// about 9 m, which takes a few per cent of the root moment; on one cubic layer the crack runs
+// through the critical section at once, so the peak load is the section's strength in both.
 TEST(Lab, FloatingCantileverAndDryBeamAgreeOnTheFlexuralStrength) {
   const Params p = cubic(1, 1.0);
   const double beam = test(p, LabTest::kThreePointBending).strength;
