@@ -143,7 +143,7 @@ TEST(Calibration, RunsCalibrateScenesThatGiveMeasuredPropertiesAndCacheIt) {
   {
     std::ofstream(d / "s.toml")
         << "[ice]\nlength = 6.0\nwidth = 4.0\nthickness = 0.6\nparticle_diameter = 0.6\n"
-           "packing = \"hcp\"\nflexural_strength = 0.5e6\nyoungs_modulus = 2e9\n"
+           "packing = \"cubic\"\nflexural_strength = 0.5e6\nyoungs_modulus = 2e9\n"
            "[ship]\nenabled = false\n[run]\nduration = 0.2\noutput_interval = 0.02\n";
   }
   auto run = [&](const std::string& out, const fs::path& log) {
@@ -154,7 +154,7 @@ TEST(Calibration, RunsCalibrateScenesThatGiveMeasuredPropertiesAndCacheIt) {
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   };
   ASSERT_EQ(run("a", d / "a.log"), 0) << slurp(d / "a.log");
-  EXPECT_NE(slurp(d / "a.log").find("calibrated on the scene's hcp packing: bond.modulus ="),
+  EXPECT_NE(slurp(d / "a.log").find("calibrated on the scene's cubic packing: bond.modulus ="),
             std::string::npos)
       << slurp(d / "a.log");
   const auto sum = nlohmann::json::parse(slurp(d / "a" / "summary.json"));
@@ -198,7 +198,7 @@ TEST(Calibration, RunsCalibrateScenesThatGiveMeasuredPropertiesAndCacheIt) {
     const size_t at = fragment.find("\n" + key + " = ");
     return std::strtod(fragment.c_str() + at + key.size() + 4, nullptr);
   };
-  const std::string sets = " --set ice.packing=hcp --set bond.modulus=" + exact(value("modulus")) +
+  const std::string sets = " --set ice.packing=cubic --set bond.modulus=" + exact(value("modulus")) +
                            " --set bond.strength=" + exact(value("strength")) +
                            " --set bond.shear_strength=" + exact(value("shear_strength")) +
                            " --set contact.kn=" + exact(3e9 * 0.6);
