@@ -139,7 +139,7 @@ TEST(AnalysisFloes, TypicalBreakingLengthIgnoresMainSheetAndDebris) {
     p.area_m2 = size * size;
     return p;
   };
-  std::vector<Piece> pcs{piece(1000, 30.0), piece(1, 0.3), piece(40, 2.0), piece(90, 3.0),
+  std::vector<Piece> pcs{piece(1000, 30.0), piece(1, 0.3),   piece(40, 2.0), piece(90, 3.0),
                          piece(1, 0.3),     piece(160, 4.0), piece(1, 0.3)};
   BreakingLength b = typical_breaking_length(pcs);
   EXPECT_EQ(b.pieces_used, 3u);

@@ -22,7 +22,9 @@ using namespace icedem::analysis;
 
 namespace {
 constexpr double kRel = 1e-6;
-void expect_rel(double got, double want) { EXPECT_NEAR(got, want, kRel * std::abs(want)) << "want " << want; }
+void expect_rel(double got, double want) {
+  EXPECT_NEAR(got, want, kRel * std::abs(want)) << "want " << want;
+}
 }  // namespace
 
 TEST(AnalysisLindqvist, PsiOfThirtyDegreeHullIs49Point1Degrees) {
@@ -62,8 +64,8 @@ TEST(AnalysisLindqvist, SubmersionTermMatchesHandArithmetic) {
   //       - B / (4 tan alpha) + T cos phi cos psi sqrt(1 / sin^2 phi + 1 / tan^2 alpha))]
   //   (1025 - 970) * 9.81 * 0.6 * 27 = 55 * 9.81 * 16.2 = 8 740.71 N/m
   //   T (B + T) / (B + 2T) = 9 * 36 / 45 = 7.2 m
-  //   0.7 L = 112;  T / tan phi = 9 sqrt3 = 15.5884573;  B / (4 tan alpha) = 27 sqrt3 / 4 = 11.6913430
-  //   sqrt(1/0.25 + 1/(1/3)) = sqrt(4 + 3) = sqrt7;  T cos phi cos psi sqrt7
+  //   0.7 L = 112;  T / tan phi = 9 sqrt3 = 15.5884573;  B / (4 tan alpha) = 27 sqrt3 / 4
+  //   = 11.6913430 sqrt(1/0.25 + 1/(1/3)) = sqrt(4 + 3) = sqrt7;  T cos phi cos psi sqrt7
   //     = 9 * (sqrt3/2) * sqrt(3/7) * sqrt7 = 9 * 3/2 = 13.5 m
   //   friction length = 112 - 15.5884573 - 11.6913430 + 13.5 = 98.2201998 m
   //   bracket = 7.2 + 0.1 * 98.2201998 = 17.0220200 m

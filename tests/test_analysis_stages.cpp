@@ -34,8 +34,8 @@ class Gauss {
 // The synthetic force: ramp 0 -> F0 while the bow enters (5-15 s), plateau F0 with white
 // noise of std sigma, falling from t = 52 s (s = 47 m, inside the far margin: the boundary
 // already "shows" in the load, which is what the margin is for) to 0 at t = 57 s.
-constexpr double kF0 = 400e3;     // N, plateau mean
-constexpr double kSigma = 40e3;   // N, plateau noise std (10 %)
+constexpr double kF0 = 400e3;    // N, plateau mean
+constexpr double kSigma = 40e3;  // N, plateau noise std (10 %)
 
 struct Record {
   std::vector<double> t, s, f;
@@ -47,9 +47,12 @@ Record synthetic_record() {
   for (int k = 0; k <= 6000; ++k) {
     const double t = k / 100.0;
     double level = 0.0;
-    if (t >= 5.0 && t < 15.0) level = kF0 * (t - 5.0) / 10.0;
-    else if (t >= 15.0 && t < 52.0) level = kF0;
-    else if (t >= 52.0 && t < 57.0) level = kF0 * (57.0 - t) / 5.0;
+    if (t >= 5.0 && t < 15.0)
+      level = kF0 * (t - 5.0) / 10.0;
+    else if (t >= 15.0 && t < 52.0)
+      level = kF0;
+    else if (t >= 52.0 && t < 57.0)
+      level = kF0 * (57.0 - t) / 5.0;
     const double n = noise();  // drawn every step so the sequence does not depend on the branch
     r.t.push_back(t);
     r.s.push_back(t - 5.0);
@@ -126,7 +129,8 @@ TEST(AnalysisStages, WholeRecordMeanIsBiasedByEntryAndExit) {
 TEST(AnalysisStages, FunctionOfTimeGivesSameStagesAsSamples) {
   const Record rec = synthetic_record();
   const RunStages a = find_stages(rec.t, rec.s, run_geometry());
-  const RunStages b = find_stages(rec.t, [](double t) { return t - 5.0; }, run_geometry());
+  const RunStages b = find_stages(
+      rec.t, [](double t) { return t - 5.0; }, run_geometry());
   EXPECT_DOUBLE_EQ(a.steady.t0_s, b.steady.t0_s);
   EXPECT_DOUBLE_EQ(a.steady.t1_s, b.steady.t1_s);
   EXPECT_DOUBLE_EQ(a.leaving.t0_s, b.leaving.t0_s);

@@ -198,10 +198,11 @@ TEST(Calibration, RunsCalibrateScenesThatGiveMeasuredPropertiesAndCacheIt) {
     const size_t at = fragment.find("\n" + key + " = ");
     return std::strtod(fragment.c_str() + at + key.size() + 4, nullptr);
   };
-  const std::string sets = " --set ice.packing=cubic --set bond.modulus=" + exact(value("modulus")) +
-                           " --set bond.strength=" + exact(value("strength")) +
-                           " --set bond.shear_strength=" + exact(value("shear_strength")) +
-                           " --set contact.kn=" + exact(3e9 * 0.6);
+  const std::string sets =
+      " --set ice.packing=cubic --set bond.modulus=" + exact(value("modulus")) +
+      " --set bond.strength=" + exact(value("strength")) +
+      " --set bond.shear_strength=" + exact(value("shear_strength")) +
+      " --set contact.kn=" + exact(3e9 * 0.6);
   { std::ofstream(d / "plain.toml") << "[ice]\nthickness = 0.6\nparticle_diameter = 0.6\n"; }
   ASSERT_EQ(icedem("lab " + (d / "plain.toml").string() + " --test three-point-bending" + sets +
                        " --out " + (d / "lab").string(),

@@ -54,7 +54,8 @@ Budget budget(const fs::path& out) {
     b.drift = b.e_in = NAN;
     return b;
   }
-  const double bal0 = e.rows.front()[balance], pot0 = e.rows.front()[gravity] + e.rows.front()[buoyancy];
+  const double bal0 = e.rows.front()[balance],
+               pot0 = e.rows.front()[gravity] + e.rows.front()[buoyancy];
   double released = 0;
   for (const auto& v : e.rows) released = std::max(released, pot0 - (v[gravity] + v[buoyancy]));
   for (const auto& v : e.rows) b.worst = std::max(b.worst, std::abs(v[balance] - bal0));
@@ -70,16 +71,18 @@ TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
   const auto d = temp_dir("energy-quick");
   const std::string scene = source("assets/scenes/quick.toml");
   const std::string duration = short_runs() ? "0.8" : "4";  // 4 s: the scene's own run.duration
-  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + duration + " --out " + (d / "auto").string(),
+  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + duration +
+                       " --out " + (d / "auto").string(),
                    (d / "auto.log").string()),
             0)
       << slurp(d / "auto.log");
   const Budget b = budget(d / "auto");
   const auto sum = nlohmann::json::parse(slurp(d / "auto" / "summary.json"));
-  std::printf("[energy] quick.toml to %s s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of E_in %.4g J (%.3g %%)\n",
-              duration.c_str(), sum["dt"].get<double>(), sum["steps"].get<long long>(), sum["bonds_broken"].get<int>(),
-              b.drift, b.e_in,
-              100 * b.drift / b.e_in);
+  std::printf(
+      "[energy] quick.toml to %s s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of E_in "
+      "%.4g J (%.3g %%)\n",
+      duration.c_str(), sum["dt"].get<double>(), sum["steps"].get<long long>(),
+      sum["bonds_broken"].get<int>(), b.drift, b.e_in, 100 * b.drift / b.e_in);
   EXPECT_TRUE(b.finite);
   EXPECT_GT(b.hull_work, 1000.0) << "the hull must have worked on the ice";
   EXPECT_GT(sum["bonds_broken"].get<int>(), 0) << "the scene must break ice";
@@ -92,16 +95,20 @@ TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
 TEST(EnergyBudget, QuickSceneClosesAtTwoExplicitSteps) {
   const auto d = temp_dir("energy-quick-dt");
   const std::string scene = source("assets/scenes/quick.toml");
-  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=0.02 --set run.output_interval=0.02 --out " + (d / "probe").string()),
-            0);
-  const double limit = nlohmann::json::parse(slurp(d / "probe" / "summary.json"))["dt_limit"].get<double>();
+  ASSERT_EQ(
+      icedem("run " + scene +
+             " --threads 1 --quiet --set run.duration=0.02 --set run.output_interval=0.02 --out " +
+             (d / "probe").string()),
+      0);
+  const double limit =
+      nlohmann::json::parse(slurp(d / "probe" / "summary.json"))["dt_limit"].get<double>();
   const double f[2] = {0.3, 0.6};
   int rc[2] = {-1, -1};
   std::vector<std::thread> runs;
   for (int k = 0; k < 2; ++k)
     runs.emplace_back([&, k] {
-      rc[k] = icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + (short_runs() ? "0.5" : "1") +
-                         " --set run.dt=" + exact(f[k] * limit) +
+      rc[k] = icedem("run " + scene + " --threads 1 --quiet --set run.duration=" +
+                         (short_runs() ? "0.5" : "1") + " --set run.dt=" + exact(f[k] * limit) +
                          " --out " + (d / ("dt" + std::to_string(k))).string(),
                      (d / ("dt" + std::to_string(k) + ".log")).string());
     });
@@ -110,8 +117,9 @@ TEST(EnergyBudget, QuickSceneClosesAtTwoExplicitSteps) {
   for (int k = 0; k < 2; ++k) {
     ASSERT_EQ(rc[k], 0) << slurp(d / ("dt" + std::to_string(k) + ".log"));
     b[k] = budget(d / ("dt" + std::to_string(k)));
-    std::printf("[energy] quick.toml to %s s at dt = %.1f x limit: drift %.4g J of E_in %.4g J (%.3g %%)\n",
-                short_runs() ? "0.5" : "1", f[k], b[k].drift, b[k].e_in, 100 * b[k].drift / b[k].e_in);
+    std::printf(
+        "[energy] quick.toml to %s s at dt = %.1f x limit: drift %.4g J of E_in %.4g J (%.3g %%)\n",
+        short_runs() ? "0.5" : "1", f[k], b[k].drift, b[k].e_in, 100 * b[k].drift / b[k].e_in);
     EXPECT_TRUE(b[k].finite);
     EXPECT_GT(b[k].hull_work, 500.0);
     EXPECT_LE(std::abs(b[k].drift), 0.01 * b[k].e_in) << "at dt = " << f[k] << " x limit";

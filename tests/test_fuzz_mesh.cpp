@@ -30,14 +30,51 @@ int load_one(const std::string& path) {
 }
 
 const std::vector<std::string> kTokens = {
-    "\nv ", "\nv 1 2 3\n", "\nvn 0 0 1\n", "\nvt 0.5 0.5\n", "\nf ", "\nf 1 2 3\n", "\nf 1 2 999999999\n",
-    "\nf -1 -2 -3\n", "\nf 0 0 0\n", "\nf 1/1/1 2//2 3/3\n", "\nf -99999999 1 2\n", "\nv nan nan nan\n",
-    "\nv inf -inf 1e39\n", "\nl 1 2\n", "\np 1\n", "\no part\n", "\ng group\n", "\ns 1\n", "\nusemtl x\n",
-    "\nmtllib missing.mtl\n", "\nmtllib /dev/null\n", "\nmtllib ../../../../../../etc/passwd\n",
-    "\\\n", "#", "/", " ", "\t", "\r", "solid ", "endsolid", "\nfacet normal 0 0 1\n", "outer loop\n",
-    "vertex 0 0 0\n", "endloop\n", "endfacet\n", "ply\n", "format ascii 1.0\n", "format binary_little_endian 1.0\n",
-    "element vertex 4294967295\n", "element face 2000000000\n", "property list uchar int vertex_indices\n",
-    "property float x\n", "end_header\n", "\n3 0 1 2\n", "\n255 0 1 2\n",
+    "\nv ",
+    "\nv 1 2 3\n",
+    "\nvn 0 0 1\n",
+    "\nvt 0.5 0.5\n",
+    "\nf ",
+    "\nf 1 2 3\n",
+    "\nf 1 2 999999999\n",
+    "\nf -1 -2 -3\n",
+    "\nf 0 0 0\n",
+    "\nf 1/1/1 2//2 3/3\n",
+    "\nf -99999999 1 2\n",
+    "\nv nan nan nan\n",
+    "\nv inf -inf 1e39\n",
+    "\nl 1 2\n",
+    "\np 1\n",
+    "\no part\n",
+    "\ng group\n",
+    "\ns 1\n",
+    "\nusemtl x\n",
+    "\nmtllib missing.mtl\n",
+    "\nmtllib /dev/null\n",
+    "\nmtllib ../../../../../../etc/passwd\n",
+    "\\\n",
+    "#",
+    "/",
+    " ",
+    "\t",
+    "\r",
+    "solid ",
+    "endsolid",
+    "\nfacet normal 0 0 1\n",
+    "outer loop\n",
+    "vertex 0 0 0\n",
+    "endloop\n",
+    "endfacet\n",
+    "ply\n",
+    "format ascii 1.0\n",
+    "format binary_little_endian 1.0\n",
+    "element vertex 4294967295\n",
+    "element face 2000000000\n",
+    "property list uchar int vertex_indices\n",
+    "property float x\n",
+    "end_header\n",
+    "\n3 0 1 2\n",
+    "\n255 0 1 2\n",
 };
 
 // GUARDS for assimp bugs found by this test (repros and details: tests/fuzz/mesh/known-bad/):
@@ -53,7 +90,8 @@ bool known_ply_hang(const std::string& ext, const std::string& input) {
 }
 bool known_failure(const std::string& ext, const std::string& input, fuzz::Outcome o) {
   if (ext == ".ply" && o == fuzz::Outcome::kCrash) return true;
-  if (ext == ".obj" && o == fuzz::Outcome::kHang && input.find('\0') != std::string::npos) return true;
+  if (ext == ".obj" && o == fuzz::Outcome::kHang && input.find('\0') != std::string::npos)
+    return true;
   return false;
 }
 
@@ -79,7 +117,8 @@ TEST(FuzzMesh, MutationsNeverCrashHangOrExplode) {
   std::vector<std::string> bytes;
   for (const auto& s : seeds) bytes.push_back(s.bytes);
   fuzz::Mutator mut(424242, bytes, kTokens);
-  const fs::path dir = fs::temp_directory_path() / ("icedem_fuzz_mesh_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("icedem_fuzz_mesh_" + std::to_string(::getpid()));
   fs::create_directories(dir);
 
   // Input k: a mutated seed, written under the seed's extension (assimp picks the reader by
@@ -89,8 +128,10 @@ TEST(FuzzMesh, MutationsNeverCrashHangOrExplode) {
     std::string input = mut.input(k, what, &si);
     *ext = seeds[si].ext;
     if (seeds[si].name.find("binary") != std::string::npos && input.size() >= 84 && mut.below(2)) {
-      static const uint32_t kCounts[] = {0, 1, 11, 13, 0xFFFFFFFFu, 0x80000000u, 10'000'000u, 2'000'001u};
-      const uint32_t c = mut.below(3) ? kCounts[mut.below(8)] : static_cast<uint32_t>(mut.below(1ull << 32));
+      static const uint32_t kCounts[] = {0,           1,           11,          13,
+                                         0xFFFFFFFFu, 0x80000000u, 10'000'000u, 2'000'001u};
+      const uint32_t c =
+          mut.below(3) ? kCounts[mut.below(8)] : static_cast<uint32_t>(mut.below(1ull << 32));
       std::memcpy(&input[80], &c, 4);
       if (what) *what += "+count" + std::to_string(c);
     }
@@ -117,8 +158,10 @@ TEST(FuzzMesh, MutationsNeverCrashHangOrExplode) {
     if (seconds[k] > seconds[slowest]) slowest = k;
     const fuzz::Outcome o = outcomes[k];
     const bool slow = seconds[k] > 5.0;
-    if (o == fuzz::Outcome::kAccepted) ++accepted;
-    else if (o == fuzz::Outcome::kRejected) ++rejected;
+    if (o == fuzz::Outcome::kAccepted)
+      ++accepted;
+    else if (o == fuzz::Outcome::kRejected)
+      ++rejected;
     if ((o != fuzz::Outcome::kAccepted && o != fuzz::Outcome::kRejected) || slow) {
       std::string what, ext;
       const std::string input = make(k, &what, &ext);
@@ -130,17 +173,18 @@ TEST(FuzzMesh, MutationsNeverCrashHangOrExplode) {
       const fs::path keep = dir / ("failure-" + std::to_string(k) + ext);
       fuzz::write_bytes(keep, input);
       ADD_FAILURE() << keep << " (" << what << "): "
-                    << (o == fuzz::Outcome::kEmptyMessage ? "message empty or without the path" : fuzz::outcome_name(o))
+                    << (o == fuzz::Outcome::kEmptyMessage ? "message empty or without the path"
+                                                          : fuzz::outcome_name(o))
                     << ", " << seconds[k] << " s";
     } else if (o == fuzz::Outcome::kRejected) {
       std::string what, ext;
       if (known_ply_hang(ext, make(k, &what, &ext))) ++skipped, --rejected;
     }
   }
-  std::cout << "[ fuzz     ] mesh: " << kRuns << " inputs, " << accepted << " accepted, " << rejected << " rejected, "
-            << skipped << " skipped (PLY without end_header), " << known << " known assimp failures, "
-            << failures << " failures, " << total << " s; slowest input " << slowest << " took " << seconds[slowest]
-            << " s\n";
+  std::cout << "[ fuzz     ] mesh: " << kRuns << " inputs, " << accepted << " accepted, "
+            << rejected << " rejected, " << skipped << " skipped (PLY without end_header), "
+            << known << " known assimp failures, " << failures << " failures, " << total
+            << " s; slowest input " << slowest << " took " << seconds[slowest] << " s\n";
   EXPECT_GT(rejected, 0);
   if (failures == 0) fs::remove_all(dir);
 }
@@ -153,7 +197,8 @@ TEST(FuzzMesh, KnownBadInputs) {
   const auto outcomes = fuzz::run_batch(
       files.size(), [&](size_t k) { return load_one(files[k].string()); }, 1, 4ull << 30);
   for (size_t k = 0; k < files.size(); ++k) {
-    std::cout << "[ known    ] " << files[k].filename().string() << ": " << fuzz::outcome_name(outcomes[k]) << "\n";
+    std::cout << "[ known    ] " << files[k].filename().string() << ": "
+              << fuzz::outcome_name(outcomes[k]) << "\n";
     EXPECT_NE(outcomes[k], fuzz::Outcome::kEmptyMessage) << files[k];
   }
 }

@@ -47,11 +47,47 @@ int override_one(const std::string& assignment) {
 }
 
 const std::vector<std::string> kTokens = {
-    "\n[ice]\n", "\n[ship]\n", "\n[run]\n", "\n[[ice]]\n", "[", "]", "{", "}", "=", "\"", "'", "\"\"\"",
-    "'''", "\\", "\\u", "\\U0010FFFF", "\\uD800", "#", ".", ",", "\n", "\r\n", "true", "false", "1979-05-27T07:32:00Z",
-    "ice.length = ", "ice.thickness = ", "ship.hull = ", "run.duration = ", "bond.enabled = ",
-    "\nice = 1\n", "\na.b.c.d.e.f = 1\n", "x = [1, \"a\", 2.0, {a=1}]\n", "0b101", "0o777", "1_000",
-    "\"\\x00\"", "\xef\xbb\xbf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xc0\xaf",
+    "\n[ice]\n",
+    "\n[ship]\n",
+    "\n[run]\n",
+    "\n[[ice]]\n",
+    "[",
+    "]",
+    "{",
+    "}",
+    "=",
+    "\"",
+    "'",
+    "\"\"\"",
+    "'''",
+    "\\",
+    "\\u",
+    "\\U0010FFFF",
+    "\\uD800",
+    "#",
+    ".",
+    ",",
+    "\n",
+    "\r\n",
+    "true",
+    "false",
+    "1979-05-27T07:32:00Z",
+    "ice.length = ",
+    "ice.thickness = ",
+    "ship.hull = ",
+    "run.duration = ",
+    "bond.enabled = ",
+    "\nice = 1\n",
+    "\na.b.c.d.e.f = 1\n",
+    "x = [1, \"a\", 2.0, {a=1}]\n",
+    "0b101",
+    "0o777",
+    "1_000",
+    "\"\\x00\"",
+    "\xef\xbb\xbf",
+    "\xed\xa0\x80",
+    "\xf4\x90\x80\x80",
+    "\xc0\xaf",
 };
 
 size_t longest_line(const std::string& s) {
@@ -74,8 +110,10 @@ TEST(FuzzScene, CorpusSeedsLoadOrFailWithAMessage) {
   const auto seeds = fuzz::corpus(kCorpus, {".toml"});
   ASSERT_GE(seeds.size(), 8u);
   for (const auto& s : seeds) {
-    if (std::find(kKnownBad.begin(), kKnownBad.end(), s.filename().string()) != kKnownBad.end()) continue;
-    const fuzz::Outcome o = fuzz::run_isolated([&] { return load_one(s.string()); }, 10, 4ull << 30);
+    if (std::find(kKnownBad.begin(), kKnownBad.end(), s.filename().string()) != kKnownBad.end())
+      continue;
+    const fuzz::Outcome o =
+        fuzz::run_isolated([&] { return load_one(s.string()); }, 10, 4ull << 30);
     EXPECT_TRUE(o == fuzz::Outcome::kAccepted || o == fuzz::Outcome::kRejected)
         << s << ": " << fuzz::outcome_name(o);
   }
@@ -90,7 +128,8 @@ TEST(FuzzScene, TwoThousandMutationsNeverCrashHangOrExplode) {
   std::vector<std::string> seeds;
   for (const auto& s : fuzz::corpus(kCorpus, {".toml"})) seeds.push_back(fuzz::read_bytes(s));
   fuzz::Mutator mut(20261213, seeds, kTokens);
-  const fs::path dir = fs::temp_directory_path() / ("icedem_fuzz_scene_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("icedem_fuzz_scene_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "input.toml").string();
   constexpr int kRuns = 2000;
@@ -112,8 +151,10 @@ TEST(FuzzScene, TwoThousandMutationsNeverCrashHangOrExplode) {
     if (seconds[k] > seconds[slowest]) slowest = k;
   for (int k = 0; k < kRuns; ++k) {
     const fuzz::Outcome o = outcomes[static_cast<size_t>(k)];
-    if (o == fuzz::Outcome::kAccepted) ++accepted;
-    else if (o == fuzz::Outcome::kRejected) ++rejected;
+    if (o == fuzz::Outcome::kAccepted)
+      ++accepted;
+    else if (o == fuzz::Outcome::kRejected)
+      ++rejected;
     else {
       std::string what;
       const std::string input = mut.input(static_cast<uint64_t>(k), &what);
@@ -123,9 +164,9 @@ TEST(FuzzScene, TwoThousandMutationsNeverCrashHangOrExplode) {
     }
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "[ fuzz     ] scene: " << kRuns << " inputs, " << accepted << " accepted, " << rejected
-            << " rejected, " << failures.size() << " failures, " << total << " s; slowest input " << slowest
-            << " took " << seconds[slowest] << " s\n";
+  std::cout << "[ fuzz     ] scene: " << kRuns << " inputs, " << accepted << " accepted, "
+            << rejected << " rejected, " << failures.size() << " failures, " << total
+            << " s; slowest input " << slowest << " took " << seconds[slowest] << " s\n";
   for (size_t k = 0; k < seconds.size(); ++k)
     if (seconds[k] > 2.0) {
       std::string what;
@@ -140,20 +181,22 @@ TEST(FuzzScene, TwoThousandMutationsNeverCrashHangOrExplode) {
       }
       const fs::path keep = dir / ("slow-" + std::to_string(k) + ".toml");
       fuzz::write_bytes(keep, input);
-      failures.push_back({keep.string(), what + ", " + std::to_string(seconds[k]) + " s", fuzz::Outcome::kHang});
+      failures.push_back(
+          {keep.string(), what + ", " + std::to_string(seconds[k]) + " s", fuzz::Outcome::kHang});
     }
   for (const auto& f : failures)
     ADD_FAILURE() << f.name << " (" << f.what << "): " << fuzz::outcome_name(f.outcome);
-  std::cout << "[ fuzz     ] scene: " << slow_long_key << " inputs slower than 2 s, all with a line > 4 KiB (known)\n";
+  std::cout << "[ fuzz     ] scene: " << slow_long_key
+            << " inputs slower than 2 s, all with a line > 4 KiB (known)\n";
   EXPECT_GT(rejected, 0);
   EXPECT_GT(accepted, 0) << "some mutations (comments, whitespace) must still load";
   if (failures.empty()) fs::remove_all(dir);
 }
 
 TEST(FuzzScene, MutatedOverridesNeverCrash) {
-  std::vector<std::string> seeds = {"ice.thickness=0.8", "ship.hull=a.obj", "ship.hull=\"b c.obj\"",
-                                    "bond.enabled=false", "run.dt=1e-5", "water.level=-0.5",
-                                    "ice.length=[1,2]", "ship.hull={a=1}"};
+  std::vector<std::string> seeds = {
+      "ice.thickness=0.8", "ship.hull=a.obj",  "ship.hull=\"b c.obj\"", "bond.enabled=false",
+      "run.dt=1e-5",       "water.level=-0.5", "ice.length=[1,2]",      "ship.hull={a=1}"};
   fuzz::Mutator mut(7, seeds, kTokens);
   int bad = 0;
   const auto outcomes = fuzz::run_batch(

@@ -29,7 +29,9 @@ std::string capture(const std::string& cmd, int* code) {
   return out;
 }
 
-bool lists(const std::string& ldd, const std::string& lib) { return ldd.find(lib) != std::string::npos; }
+bool lists(const std::string& ldd, const std::string& lib) {
+  return ldd.find(lib) != std::string::npos;
+}
 
 void check_binary(const std::string& bin, bool must_be_headless) {
   int code = 0;
@@ -55,7 +57,9 @@ void check_binary(const std::string& bin, bool must_be_headless) {
 
 }  // namespace
 
-TEST(HeadlessLibraries, TheBinaryLinksNoWindowSystemAndHeadlessNoGl) { check_binary(ICEDEM_BINARY, false); }
+TEST(HeadlessLibraries, TheBinaryLinksNoWindowSystemAndHeadlessNoGl) {
+  check_binary(ICEDEM_BINARY, false);
+}
 
 TEST(HeadlessLibraries, AHeadlessBuildNamedByEnvironmentLinksNoGl) {
   const char* bin = std::getenv("ICEDEM_HEADLESS_BINARY");

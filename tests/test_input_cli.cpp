@@ -39,7 +39,9 @@ struct Cli {
   int code = -1;
   std::string err;
   fs::path out;
-  bool wrote_results() const { return fs::exists(out / "summary.json") || fs::exists(out / "forces.csv"); }
+  bool wrote_results() const {
+    return fs::exists(out / "summary.json") || fs::exists(out / "forces.csv");
+  }
 };
 
 class InputCli : public ::testing::Test {
@@ -48,7 +50,8 @@ class InputCli : public ::testing::Test {
   int n = 0;
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() / ("icedem_input_" + std::to_string(getpid()) + "_" + info->name());
+    dir = fs::temp_directory_path() /
+          ("icedem_input_" + std::to_string(getpid()) + "_" + info->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -59,7 +62,8 @@ class InputCli : public ::testing::Test {
   }
 
   // Runs `icedem ARGS --out DIR/outN` (stdout discarded, stderr captured).
-  Cli run(const std::string& command, const std::string& scene, const std::vector<std::string>& sets = {}) {
+  Cli run(const std::string& command, const std::string& scene,
+          const std::vector<std::string>& sets = {}) {
     Cli c;
     c.out = dir / ("out" + std::to_string(n++));
     const fs::path err = dir / ("err" + std::to_string(n) + ".txt");
@@ -76,7 +80,8 @@ class InputCli : public ::testing::Test {
   // A scene written from the base scene's keys with some replaced or added.
   std::string scene(const std::string& name, const std::map<std::string, std::string>& over) {
     std::map<std::string, std::map<std::string, std::string>> s = {
-        {"ice", {{"length", "1.2"}, {"width", "1.2"}, {"thickness", "0.3"}, {"particle_diameter", "0.3"}}},
+        {"ice",
+         {{"length", "1.2"}, {"width", "1.2"}, {"thickness", "0.3"}, {"particle_diameter", "0.3"}}},
         {"ship", {{"enabled", "false"}}},
         {"run", {{"duration", "0.01"}, {"output_interval", "0.005"}}},
     };
@@ -99,7 +104,8 @@ class InputCli : public ::testing::Test {
 // Line (1-based) of `section.key = ...` in a scene file written by scene(); 0 if absent.
 int line_of(const std::string& path, const std::string& dotted) {
   const auto dot = dotted.find('.');
-  std::string section = "[", key = dotted.substr(dot + 1);  // appends: GCC 12 -Wrestrict misfires on "[" + s
+  std::string section = "[",
+              key = dotted.substr(dot + 1);  // appends: GCC 12 -Wrestrict misfires on "[" + s
   section.append(dotted, 0, dot);
   section += ']';
   key += " =";
@@ -114,13 +120,14 @@ int line_of(const std::string& path, const std::string& dotted) {
   return 0;
 }
 
-#define EXPECT_BAD_INPUT(c)                                                       \
-  do {                                                                            \
-    EXPECT_EQ((c).code, 2) << "stderr: " << (c).err;                              \
-    EXPECT_FALSE((c).wrote_results()) << "results were written for bad input";    \
+#define EXPECT_BAD_INPUT(c)                                                    \
+  do {                                                                         \
+    EXPECT_EQ((c).code, 2) << "stderr: " << (c).err;                           \
+    EXPECT_FALSE((c).wrote_results()) << "results were written for bad input"; \
   } while (0)
 
-#define EXPECT_HAS(text, what) EXPECT_NE((text).find(what), std::string::npos) << "missing '" << (what) << "' in: " << (text)
+#define EXPECT_HAS(text, what) \
+  EXPECT_NE((text).find(what), std::string::npos) << "missing '" << (what) << "' in: " << (text)
 
 }  // namespace
 
@@ -145,7 +152,8 @@ TEST_F(InputCli, MissingSceneFileIsRefusedNamingThePath) {
 TEST_F(InputCli, UnreadableSceneFileIsRefused) {
   const std::string path = scene("locked", {});
   fs::permissions(path, fs::perms::none);
-  if (access(path.c_str(), R_OK) == 0) GTEST_SKIP() << "running with permissions that read a mode-000 file (root)";
+  if (access(path.c_str(), R_OK) == 0)
+    GTEST_SKIP() << "running with permissions that read a mode-000 file (root)";
   const Cli c = run("run", path);
   EXPECT_BAD_INPUT(c);
   EXPECT_HAS(c.err, path);
@@ -163,8 +171,8 @@ TEST_F(InputCli, UnreadableSceneFileIsRefused) {
 // The --set keys here keep the run tiny while the bug is present.
 TEST_F(InputCli, FolderAsSceneIsRefused) {
   const Cli c = run("run", dir.string(),
-                    {"ice.length=1.2", "ice.width=1.2", "run.duration=0.01", "run.output_interval=0.005",
-                     "ship.enabled=false"});
+                    {"ice.length=1.2", "ice.width=1.2", "run.duration=0.01",
+                     "run.output_interval=0.005", "ship.enabled=false"});
   EXPECT_BAD_INPUT(c);
   EXPECT_HAS(c.err, dir.string());
 }
@@ -174,8 +182,9 @@ TEST_F(InputCli, MalformedTomlNamesFileLineAndColumn) {
   const Cli c = run("run", path);
   EXPECT_BAD_INPUT(c);
   // "PATH:3:COL: malformed TOML: ...": the error is on line 3 ("thickness = = 0.3").
-  EXPECT_TRUE(std::regex_search(c.err, std::regex(std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"),
-                                                                     R"(\$&)") + ":3:[0-9]+:")))
+  EXPECT_TRUE(std::regex_search(
+      c.err, std::regex(std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                        ":3:[0-9]+:")))
       << c.err;
   EXPECT_HAS(c.err, "malformed TOML");
 }
@@ -203,9 +212,11 @@ TEST_F(InputCli, WrongTypeIsNamedWithExpectedType) {
 // energy); negative friction. The message names the key and the allowed range.
 TEST_F(InputCli, NonPhysicalValuesAreRefusedNamingTheKey) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"ice.thickness", "0.0"},          {"ice.thickness", "-0.3"},         {"ice.particle_diameter", "0.0"},
-      {"ice.particle_diameter", "-0.3"}, {"ice.density", "0.0"},            {"ice.density", "-970.0"},
-      {"contact.restitution", "0.0"},    {"contact.restitution", "1.5"},    {"contact.friction", "-0.1"},
+      {"ice.thickness", "0.0"},         {"ice.thickness", "-0.3"},
+      {"ice.particle_diameter", "0.0"}, {"ice.particle_diameter", "-0.3"},
+      {"ice.density", "0.0"},           {"ice.density", "-970.0"},
+      {"contact.restitution", "0.0"},   {"contact.restitution", "1.5"},
+      {"contact.friction", "-0.1"},
   };
   int k = 0;
   for (const auto& [key, value] : cases) {
@@ -222,7 +233,8 @@ TEST_F(InputCli, NonPhysicalValuesAreRefusedNamingTheKey) {
 
 // The same through --set on a good scene.
 TEST_F(InputCli, NonPhysicalSetIsRefused) {
-  for (const std::string s : {"ice.thickness=-1", "contact.restitution=1.5", "contact.friction=-0.2"}) {
+  for (const std::string s :
+       {"ice.thickness=-1", "contact.restitution=1.5", "contact.friction=-0.2"}) {
     const Cli c = run("run", kData + "/input_base.toml", {s});
     SCOPED_TRACE(s);
     EXPECT_BAD_INPUT(c);

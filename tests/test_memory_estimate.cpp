@@ -24,9 +24,8 @@ double bytes_of(const std::vector<T>& v) {
 double particle_bytes(const Particles& P) {
   return bytes_of(P.pos) + bytes_of(P.vel) + bytes_of(P.omega) + bytes_of(P.force) +
          bytes_of(P.torque) + bytes_of(P.radius) + bytes_of(P.mass) + bytes_of(P.inertia) +
-         bytes_of(P.volume) + bytes_of(P.cell_height) +
-         bytes_of(P.anchor) + bytes_of(P.flags) + bytes_of(P.broken) + bytes_of(P.damage) +
-         bytes_of(P.stress);
+         bytes_of(P.volume) + bytes_of(P.cell_height) + bytes_of(P.anchor) + bytes_of(P.flags) +
+         bytes_of(P.broken) + bytes_of(P.damage) + bytes_of(P.stress);
 }
 
 // The bonds as they stay while the simulation runs (without the creation parameters

@@ -23,9 +23,11 @@ namespace {
 using V3 = std::array<double, 3>;
 using T3 = std::array<int, 3>;
 
-const std::vector<V3> kCube = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+const std::vector<V3> kCube = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                               {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
 std::vector<T3> cube_tris() {
-  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                       {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
   std::vector<T3> t;
   for (const auto& f : q) {
     t.push_back({f[0], f[1], f[2]});
@@ -43,32 +45,38 @@ class MeshProblems : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::string obj(const std::string& name, const std::vector<std::string>& verts, const std::vector<T3>& tris) {
+  std::string obj(const std::string& name, const std::vector<std::string>& verts,
+                  const std::vector<T3>& tris) {
     const fs::path p = dir_ / name;
     std::ofstream o(p);
     for (const auto& v : verts) o << "v " << v << "\n";
     for (const auto& t : tris) o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
     return p.string();
   }
-  std::string obj(const std::string& name, const std::vector<V3>& verts, const std::vector<T3>& tris) {
+  std::string obj(const std::string& name, const std::vector<V3>& verts,
+                  const std::vector<T3>& tris) {
     std::vector<std::string> v;
-    for (const auto& x : verts) v.push_back(std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]));
+    for (const auto& x : verts)
+      v.push_back(std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]));
     return obj(name, v, tris);
   }
   // Binary STL; `claim` overrides the triangle count of the header.
-  std::string stl(const std::string& name, const std::vector<V3>& verts, const std::vector<T3>& tris,
-                  long long claim = -1) {
+  std::string stl(const std::string& name, const std::vector<V3>& verts,
+                  const std::vector<T3>& tris, long long claim = -1) {
     const fs::path p = dir_ / name;
     std::ofstream o(p, std::ios::binary);
     char header[80] = {};
     std::memcpy(header, "icedem test", 11);
     o.write(header, 80);
-    const uint32_t n = static_cast<uint32_t>(claim >= 0 ? claim : static_cast<long long>(tris.size()));
+    const uint32_t n =
+        static_cast<uint32_t>(claim >= 0 ? claim : static_cast<long long>(tris.size()));
     o.write(reinterpret_cast<const char*>(&n), 4);
     for (const auto& t : tris) {
       float rec[12] = {0, 0, 0};
       for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c) rec[3 + 3 * k + c] = static_cast<float>(verts[static_cast<size_t>(t[static_cast<size_t>(k)])][static_cast<size_t>(c)]);
+        for (int c = 0; c < 3; ++c)
+          rec[3 + 3 * k + c] = static_cast<float>(
+              verts[static_cast<size_t>(t[static_cast<size_t>(k)])][static_cast<size_t>(c)]);
       o.write(reinterpret_cast<const char*>(rec), sizeof rec);
       const uint16_t attr = 0;
       o.write(reinterpret_cast<const char*>(&attr), 2);
@@ -85,7 +93,8 @@ void expect_refused(const std::string& path, const std::vector<std::string>& wor
   } catch (const MeshError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path), std::string::npos) << "message lacks the path: " << m;
-    for (const auto& w : words) EXPECT_NE(m.find(w), std::string::npos) << "message lacks '" << w << "': " << m;
+    for (const auto& w : words)
+      EXPECT_NE(m.find(w), std::string::npos) << "message lacks '" << w << "': " << m;
   }
 }
 
@@ -94,12 +103,14 @@ void expect_refused(const std::string& path, const std::vector<std::string>& wor
 TEST_F(MeshProblems, TheCubeLoadsInBothFormats) {
   EXPECT_EQ(load_mesh(obj("cube.obj", kCube, cube_tris())).size(), 12);
   EXPECT_EQ(load_mesh(stl("cube.stl", kCube, cube_tris())).size(), 12);
-  EXPECT_GT(load_mesh(std::string(ICEDEM_SOURCE_DIR) + "/assets/hulls/small-icebreaker.obj").size(), 100);
+  EXPECT_GT(load_mesh(std::string(ICEDEM_SOURCE_DIR) + "/assets/hulls/small-icebreaker.obj").size(),
+            100);
 }
 
 TEST_F(MeshProblems, NanAndInfiniteVertices) {
   std::vector<std::string> v;
-  for (const auto& x : kCube) v.push_back(std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]));
+  for (const auto& x : kCube)
+    v.push_back(std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]));
   v[0] = "nan 0 0";
   expect_refused(obj("nan.obj", v, cube_tris()), {"not a finite number", "NaN"});
   v[0] = "1e400 0 0";  // overflows to inf

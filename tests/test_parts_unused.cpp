@@ -16,7 +16,8 @@ const char* const kParts[] = {"water", "hull_contact", "bonds", "contacts", "bou
 nlohmann::json parts_of(const fs::path& d, const std::string& name, const std::string& set) {
   const fs::path out = d / name;
   const std::string scene = source("tests/scenes/tiny-ship.toml");
-  const int rc = icedem("run " + scene + " --threads 1 --quiet --set run.duration=0.1 " + set + " --out " + out.string(),
+  const int rc = icedem("run " + scene + " --threads 1 --quiet --set run.duration=0.1 " + set +
+                            " --out " + out.string(),
                         (d / (name + ".log")).string());
   EXPECT_EQ(rc, 0) << slurp(d / (name + ".log"));
   if (rc != 0) return nlohmann::json::object();

@@ -90,9 +90,9 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
     const Params p = bond_only(softening);
     const double A = kPi * kR * kR, k1 = p.bond.modulus / kL0 * A, k2 = softening * k1;
     const double dt_ = p.bond.strength * kL0 / p.bond.modulus;  // delta_t = 1.8 mm
-    const double dmax = dt_ * (1 + k1 / k2);                    // 3.6 mm (softening 1), 5.4 mm (0.5)
+    const double dmax = dt_ * (1 + k1 / k2);  // 3.6 mm (softening 1), 5.4 mm (0.5)
     const double Fpeak = p.bond.strength * A;
-    const double v = 0.01, dt = 1e-4;                           // 1e-6 m per step
+    const double v = 0.01, dt = 1e-4;  // 1e-6 m per step
     auto sim = pull(p, {v, 0, 0}, dt);
     ASSERT_LT(dt, sim->step_limit().limit);
     std::vector<Sample> s;
@@ -103,7 +103,8 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
       const Bonds& B = sim->bonds();
       const Particles& P = sim->particles();
       const double delta = norm(P.pos[1] - P.pos[0]) - kL0;
-      // The bond is all that acts on particle 0 (i): its force points to particle 1 (+x) in tension.
+      // The bond is all that acts on particle 0 (i): its force points to particle 1 (+x) in
+      // tension.
       s.push_back({delta, P.force[0].x, B.damage[0], B.state[0]});
       peak = std::max(peak, P.force[0].x);
     }
@@ -112,22 +113,30 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
     for (size_t k = 0; k < s.size(); ++k) {
       const Sample& q = s[k];
       double want;
-      if (q.delta <= dt_) want = k1 * q.delta;
-      else if (q.delta < dmax) want = k1 * dt_ - k2 * (q.delta - dt_);
-      else want = 0;
+      if (q.delta <= dt_)
+        want = k1 * q.delta;
+      else if (q.delta < dmax)
+        want = k1 * dt_ - k2 * (q.delta - dt_);
+      else
+        want = 0;
       // Away from the two kinks (1 step either side) the law holds to round-off.
-      const bool near_kink = std::abs(q.delta - dt_) < 2 * v * dt || std::abs(q.delta - dmax) < 2 * v * dt;
+      const bool near_kink =
+          std::abs(q.delta - dt_) < 2 * v * dt || std::abs(q.delta - dmax) < 2 * v * dt;
       if (!near_kink) {
         max_err = std::max(max_err, std::abs(q.force - want));
-        EXPECT_NEAR(q.force, want, 1e-6 * Fpeak) << "delta = " << q.delta << " m, softening " << softening;
-        const double d_want = q.delta <= dt_ ? 0.0 : (q.delta < dmax ? 1 - want / (k1 * q.delta) : 1.0);
+        EXPECT_NEAR(q.force, want, 1e-6 * Fpeak)
+            << "delta = " << q.delta << " m, softening " << softening;
+        const double d_want =
+            q.delta <= dt_ ? 0.0 : (q.delta < dmax ? 1 - want / (k1 * q.delta) : 1.0);
         EXPECT_NEAR(q.damage, d_want, 1e-5) << "delta = " << q.delta;  // damage is stored as float
         const uint8_t st_want = q.delta <= dt_ ? kIntact : (q.delta < dmax ? kSoftening : kBroken);
         EXPECT_EQ(q.state, st_want) << "delta = " << q.delta;
       }
       if (k > 0 && q.damage < s[k - 1].damage) damage_monotone = false;
-      if (q.state != kBroken) last_intact = q.delta;
-      else first_broken = std::min(first_broken, q.delta);
+      if (q.state != kBroken)
+        last_intact = q.delta;
+      else
+        first_broken = std::min(first_broken, q.delta);
       EXPECT_GE(q.damage, 0.0f);
       EXPECT_LE(q.damage, 1.0f);
     }
@@ -144,9 +153,10 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
     EXPECT_NEAR(ev.time, dmax / v, 2 * dt);
     EXPECT_NEAR(ev.position.x, 0.5 * (kL0 + dmax), 1e-5);  // bond centre at the break
     EXPECT_EQ(sim->bonds_broken(), 1);
-    std::printf("  softening %.1f: peak %.1f N (sigma_c A = %.1f N) at delta_t = %.4f mm; break at %.4f mm "
-                "(delta_max = %.4f mm), t = %.4f s; max force error %.2e N\n",
-                softening, peak, Fpeak, 1e3 * dt_, 1e3 * first_broken, 1e3 * dmax, ev.time, max_err);
+    std::printf(
+        "  softening %.1f: peak %.1f N (sigma_c A = %.1f N) at delta_t = %.4f mm; break at %.4f mm "
+        "(delta_max = %.4f mm), t = %.4f s; max force error %.2e N\n",
+        softening, peak, Fpeak, 1e3 * dt_, 1e3 * first_broken, 1e3 * dmax, ev.time, max_err);
   }
 }
 
@@ -187,10 +197,11 @@ TEST(PhysicsBond, ShearBreaksByEquationTwoWithShearMode) {
   EXPECT_NEAR(first_broken, dmax, 0.01 * dmax);
   ASSERT_EQ(sim->breaks().size(), 1u);
   EXPECT_EQ(sim->breaks()[0].mode, kShear);
-  std::printf("  shear: peak %.1f N (tau_c A = %.1f N) at %.4f mm (delta_t = %.4f mm), break at %.4f mm "
-              "(delta_max = %.4f mm), mode %s\n",
-              peak, p.bond.shear_strength * A, 1e3 * delta_peak, 1e3 * d_t, 1e3 * first_broken, 1e3 * dmax,
-              sim->breaks()[0].mode == kShear ? "shear" : "tensile");
+  std::printf(
+      "  shear: peak %.1f N (tau_c A = %.1f N) at %.4f mm (delta_t = %.4f mm), break at %.4f mm "
+      "(delta_max = %.4f mm), mode %s\n",
+      peak, p.bond.shear_strength * A, 1e3 * delta_peak, 1e3 * d_t, 1e3 * first_broken, 1e3 * dmax,
+      sim->breaks()[0].mode == kShear ? "shear" : "tensile");
 }
 
 // Bending (the moment term of eq. [1]): equal and opposite spins of the two fixed spheres
@@ -232,6 +243,8 @@ TEST(PhysicsBond, BendingMomentEntersTensileCriterion) {
   EXPECT_NEAR(theta_break, 2 * theta_t, 0.01 * theta_t);
   ASSERT_EQ(sim.breaks().size(), 1u);
   EXPECT_EQ(sim.breaks()[0].mode, kTensile);
-  std::printf("  bending: peak moment %.2f N m (sigma_c I / R = %.2f) at theta %.5f rad (%.5f); break at %.5f rad\n",
-              peak_m, p.bond.strength * I / kR, theta_peak, theta_t, theta_break);
+  std::printf(
+      "  bending: peak moment %.2f N m (sigma_c I / R = %.2f) at theta %.5f rad (%.5f); break at "
+      "%.5f rad\n",
+      peak_m, p.bond.strength * I / kR, theta_peak, theta_t, theta_break);
 }

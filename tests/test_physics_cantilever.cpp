@@ -73,8 +73,8 @@ Params beam_params(double drag) {
   Params p;
   p.ship.enabled = false;
   p.boundary.enabled = false;
-  p.contact.enabled = false;    // bonded neighbours touch; the test is of the bonds alone
-  p.bond.strength = 1e12;       // no failure
+  p.contact.enabled = false;  // bonded neighbours touch; the test is of the bonds alone
+  p.bond.strength = 1e12;     // no failure
   p.bond.shear_strength = 1e12;
   p.water.enabled = true;
   p.water.drag_coefficient = drag;
@@ -100,15 +100,15 @@ double chain_tip(const std::vector<double>& F, const BondParams& bp) {
 }
 
 struct BeamRun {
-  double tip = 0;       // m, mean downward deflection of the tip over the last window
-  double spread = 0;    // m, max - min of the tip deflection over that window
+  double tip = 0;     // m, mean downward deflection of the tip over the last window
+  double spread = 0;  // m, max - min of the tip deflection over that window
   double dt = 0;
   std::vector<double> load;  // N, nodal net loads (downward)
 };
 
 // Runs the cantilever of N bonds with sphere densities rho[k] for T s of simulated time.
-BeamRun run_beam(const Params& p, const std::vector<double>& rho, double T, double window, double dt_scale = 1.0,
-                 std::vector<std::pair<double, double>>* trace = nullptr) {
+BeamRun run_beam(const Params& p, const std::vector<double>& rho, double T, double window,
+                 double dt_scale = 1.0, std::vector<std::pair<double, double>>* trace = nullptr) {
   const int n = static_cast<int>(rho.size());
   Particles P;
   P.resize(n);
@@ -175,10 +175,12 @@ TEST(PhysicsCantilever, TipLoadDeflectionMatchesDiscreteChainAndEulerBernoulli) 
     const double L = c.N * kL0;
     const double chain = chain_tip(r.load, p.bond);
     const double eb = P_tip * L * L * L / (3 * EI);
-    std::printf("  tip load N = %d dt = %.2e s: tip %.5f mm; discrete chain %.5f mm (%+.3f %%); P L^3/3EI %.5f mm "
-                "(%+.3f %%); residual spread %.1e mm\n",
-                c.N, r.dt, 1e3 * r.tip, 1e3 * chain, 100 * (r.tip / chain - 1), 1e3 * eb, 100 * (r.tip / eb - 1),
-                1e3 * r.spread);
+    std::printf(
+        "  tip load N = %d dt = %.2e s: tip %.5f mm; discrete chain %.5f mm (%+.3f %%); P L^3/3EI "
+        "%.5f mm "
+        "(%+.3f %%); residual spread %.1e mm\n",
+        c.N, r.dt, 1e3 * r.tip, 1e3 * chain, 100 * (r.tip / chain - 1), 1e3 * eb,
+        100 * (r.tip / eb - 1), 1e3 * r.spread);
     EXPECT_NEAR(r.load[c.N], P_tip, 1e-9 * P_tip);  // the load is what the test meant
     EXPECT_NEAR(r.tip, chain, 0.01 * chain) << "N = " << c.N;
     EXPECT_NEAR(r.tip, eb, 0.02 * eb) << "N = " << c.N;
@@ -199,9 +201,12 @@ TEST(PhysicsCantilever, UniformLoadDeflectionMatchesSuperposition) {
   const double w = F / kL0;
   const double theory = w * L * L * L * L / (8 * EI) + 0.5 * F * L * L * L / (3 * EI);
   const double chain = chain_tip(r.load, p.bond);
-  std::printf("  uniform load %.3f N/sphere: tip %.5f mm; chain %.5f mm (%+.3f %%); wL^4/8EI + F/2 L^3/3EI %.5f mm "
-              "(%+.3f %%)\n",
-              F, 1e3 * r.tip, 1e3 * chain, 100 * (r.tip / chain - 1), 1e3 * theory, 100 * (r.tip / theory - 1));
+  std::printf(
+      "  uniform load %.3f N/sphere: tip %.5f mm; chain %.5f mm (%+.3f %%); wL^4/8EI + F/2 L^3/3EI "
+      "%.5f mm "
+      "(%+.3f %%)\n",
+      F, 1e3 * r.tip, 1e3 * chain, 100 * (r.tip / chain - 1), 1e3 * theory,
+      100 * (r.tip / theory - 1));
   EXPECT_LT(F, 0.0);
   EXPECT_NEAR(r.tip, chain, 0.01 * std::abs(chain));
   EXPECT_NEAR(r.tip, theory, 0.02 * std::abs(theory));
@@ -223,7 +228,8 @@ TEST(PhysicsCantilever, DISABLED_BondDampingAloneHardlyDampsBending) {
   for (const auto& [t, w] : trace) {
     lo = std::min(lo, w), hi = std::max(hi, w);
     if (t >= t_next) {
-      std::printf("  t = %5.1f s: tip in [%.4f, %.4f] mm (static %.4f mm)\n", t, 1e3 * lo, 1e3 * hi, 1e3 * chain);
+      std::printf("  t = %5.1f s: tip in [%.4f, %.4f] mm (static %.4f mm)\n", t, 1e3 * lo, 1e3 * hi,
+                  1e3 * chain);
       lo = 1e9, hi = -1e9;
       t_next += 1.0;
     }

@@ -62,8 +62,8 @@ struct Drift {
 };
 
 // Runs `steps` steps at dt = fraction x the stated limit; samples the energy every 10 steps.
-Drift run(const Params& p0, const Particles& P, const Bonds& B, const TriMesh* hull, double fraction,
-          long long steps) {
+Drift run(const Params& p0, const Particles& P, const Bonds& B, const TriMesh* hull,
+          double fraction, long long steps) {
   Params p = p0;
   {
     Simulation probe(p, hull, P, B);
@@ -88,7 +88,8 @@ Drift run(const Params& p0, const Particles& P, const Bonds& B, const TriMesh* h
 // from inside (every wall is a face contact, the corners are concave).
 TriMesh inward_box() {
   TriMesh m;
-  for (int k = 0; k < 8; ++k) m.vertices.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
   auto v = [](int x, int y, int z) { return (x > 0 ? 1 : 0) | (y > 0 ? 2 : 0) | (z > 0 ? 4 : 0); };
   const std::array<std::array<int, 4>, 6> quads = {{
       {v(-1, -1, 1), v(1, -1, 1), v(1, 1, 1), v(-1, 1, 1)},
@@ -116,7 +117,8 @@ TriMesh inward_box() {
 // at dt = 0.1 of the stated limit and +7.7e-3 at 0.2 (contacts off: +9.7e-4 and +4.0e-3), with
 // zero dissipation recorded, so it is the discretisation of the incremental law, not a leak.
 // The test therefore states what holds: the drift falls at least like dt^1.2 as the step is
-// halved (measured orders 2.2 and 1.55 for the two halvings), and at 0.05 of the limit the cluster keeps its energy within 0.1% over 1e5 steps.
+// halved (measured orders 2.2 and 1.55 for the two halvings), and at 0.05 of the limit the cluster
+// keeps its energy within 0.1% over 1e5 steps.
 TEST(PhysicsEnergy, BondedClusterConservesEnergyWithoutDamping) {
   const OneThread one;
   const Params p = elastic();
@@ -147,9 +149,11 @@ TEST(PhysicsEnergy, BondedClusterConservesEnergyWithoutDamping) {
   int k = 0;
   for (double f : {0.2, 0.1, 0.05}) {
     dr[k] = run(p, P, B, nullptr, f, 100'000);
-    std::printf("  bonded cluster dt = %.3e s (%.2f of limit): max |dE|/E0 = %.2e, final %+.2e, dissipated %.2e J of "
-                "%.3f J\n",
-                dr[k].dt, f, dr[k].max_rel, dr[k].final_rel, dr[k].dissipated, dr[k].e0);
+    std::printf(
+        "  bonded cluster dt = %.3e s (%.2f of limit): max |dE|/E0 = %.2e, final %+.2e, dissipated "
+        "%.2e J of "
+        "%.3f J\n",
+        dr[k].dt, f, dr[k].max_rel, dr[k].final_rel, dr[k].dissipated, dr[k].e0);
     EXPECT_LT(std::abs(dr[k].dissipated), 1e-9 * dr[k].e0);
     ++k;
   }
@@ -178,7 +182,8 @@ TEST(PhysicsEnergy, ElasticSpheresInBoxConserveEnergy) {
   std::uniform_real_distribution<double> u(-1, 1);
   // Where the engine puts the hull: origin at (start_x - start_gap - stem_x, y_offset,
   // level - draft) with the stem at the box's x = 1.
-  const Vec3 origin{p.ice.start_x - p.ship.start_gap - 1.0, p.ship.y_offset, p.water.level - p.ship.draft};
+  const Vec3 origin{p.ice.start_x - p.ship.start_gap - 1.0, p.ship.y_offset,
+                    p.water.level - p.ship.draft};
   Vec3 mean{};
   for (int k = 0; k < 27; ++k) {
     const Vec3 q{(k / 9 - 1) * 0.6, (k / 3 % 3 - 1) * 0.6, (k % 3 - 1) * 0.6};
@@ -189,15 +194,18 @@ TEST(PhysicsEnergy, ElasticSpheresInBoxConserveEnergy) {
   for (auto& v : P.vel) v -= mean;
   {
     Simulation probe(p, &box, P, Bonds{});
-    ASSERT_NEAR(norm(probe.ship_position(0) - origin), 0.0, 1e-12) << "the box is not where the spheres are";
+    ASSERT_NEAR(norm(probe.ship_position(0) - origin), 0.0, 1e-12)
+        << "the box is not where the spheres are";
   }
   Drift dr[2];
   int k = 0;
   for (double f : {0.2, 0.1}) {
     dr[k] = run(p, P, Bonds{}, &box, f, 100'000);
-    std::printf("  spheres in box dt = %.3e s (%.1f of limit): max |dE|/E0 = %.2e, final %+.2e, dissipated %.2e J of "
-                "%.3f J\n",
-                dr[k].dt, f, dr[k].max_rel, dr[k].final_rel, dr[k].dissipated, dr[k].e0);
+    std::printf(
+        "  spheres in box dt = %.3e s (%.1f of limit): max |dE|/E0 = %.2e, final %+.2e, dissipated "
+        "%.2e J of "
+        "%.3f J\n",
+        dr[k].dt, f, dr[k].max_rel, dr[k].final_rel, dr[k].dissipated, dr[k].e0);
     if (f <= 0.1) {
       EXPECT_LT(dr[k].max_rel, 1e-3) << "fraction " << f;
     }

@@ -252,7 +252,8 @@ TriMesh fine_cube(int sub) {
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side < 2; ++side) {
       // In-plane axes u, w with u x w along the outward normal.
-      const int u = side ? (axis + 1) % 3 : (axis + 2) % 3, w = side ? (axis + 2) % 3 : (axis + 1) % 3;
+      const int u = side ? (axis + 1) % 3 : (axis + 2) % 3,
+                w = side ? (axis + 2) % 3 : (axis + 1) % 3;
       for (int a = 0; a < sub; ++a)
         for (int b = 0; b < sub; ++b) {
           auto at = [&](int da, int db) {

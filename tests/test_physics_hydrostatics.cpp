@@ -98,13 +98,16 @@ TEST(PhysicsHydrostatics, FreeSphereSettlesToSubmergedFractionRhoIceOverRhoWater
     }
     const double z = sim.particles().pos[0].z, draft = r - z;
     const double frac = cap_fraction(r, z);
-    std::printf("  sphere dt = %.1e s: draft %.5f m vs %.5f m (%+.3f %%), fraction %.5f vs %.5f (%+.3f %%), "
-                "residual heave %.2e m\n",
-                dt, draft, draft_eq, 100 * (draft / draft_eq - 1), frac, rho_i / rho_w,
-                100 * (frac / (rho_i / rho_w) - 1), zmax - zmin);
+    std::printf(
+        "  sphere dt = %.1e s: draft %.5f m vs %.5f m (%+.3f %%), fraction %.5f vs %.5f (%+.3f "
+        "%%), "
+        "residual heave %.2e m\n",
+        dt, draft, draft_eq, 100 * (draft / draft_eq - 1), frac, rho_i / rho_w,
+        100 * (frac / (rho_i / rho_w) - 1), zmax - zmin);
     EXPECT_NEAR(draft, draft_eq, 0.01 * draft_eq) << "dt = " << dt;
     EXPECT_NEAR(frac, rho_i / rho_w, 0.01 * rho_i / rho_w) << "dt = " << dt;
-    EXPECT_LT(zmax - zmin, 0.01 * draft_eq) << "not settled: residual heave over the last " << window << " s";
+    EXPECT_LT(zmax - zmin, 0.01 * draft_eq)
+        << "not settled: residual heave over the last " << window << " s";
   }
 }
 
@@ -145,7 +148,8 @@ struct Case {
   const char* packing;
   double d;  // requested diameter (m)
 };
-const Case kCovers[] = {{"cubic", 0.6}, {"cubic", 0.3}, {"hcp", 0.6}, {"hcp", 0.3}, {"random", 0.6}};
+const Case kCovers[] = {
+    {"cubic", 0.6}, {"cubic", 0.3}, {"hcp", 0.6}, {"hcp", 0.3}, {"random", 0.6}};
 
 }  // namespace
 
@@ -166,9 +170,11 @@ TEST(PhysicsHydrostatics, CoverHasTheSolidPlatesMassAndIsBuiltAtItsFreeboard) {
     for (int i = 0; i < P.size(); ++i) area += P.volume[i] / p.ice.thickness;
     const double per_area = mass / area, solid = p.ice.density * p.ice.thickness;
     const double freeboard = p.ice.thickness * (1 - p.ice.density / p.water.density);
-    std::printf("  %s d = %.1f: %d spheres, %.2f m^2, mass per area %.3f kg/m^2 (solid %.3f), top %.5f m (freeboard %.5f m), "
-                "net F_z %.2e N\n",
-                c.packing, c.d, P.size(), area, per_area, solid, mean_cell_top(P), freeboard, fz);
+    std::printf(
+        "  %s d = %.1f: %d spheres, %.2f m^2, mass per area %.3f kg/m^2 (solid %.3f), top %.5f m "
+        "(freeboard %.5f m), "
+        "net F_z %.2e N\n",
+        c.packing, c.d, P.size(), area, per_area, solid, mean_cell_top(P), freeboard, fz);
     EXPECT_GT(area, 0.9 * p.ice.length * p.ice.width) << c.packing;
     EXPECT_NEAR(per_area, solid, 0.01 * solid) << c.packing;
     EXPECT_LT(std::abs(fz), 1e-9 * weight) << c.packing;
@@ -210,8 +216,10 @@ TEST(PhysicsHydrostatics, DisplacedCoverReturnsToTheSolidPlatesFreeboard) {
         }
       }
       const double top = 0.5 * (lo + hi);
-      std::printf("  %s shifted %+.2f m, dt = %.2e s: top %.5f m vs freeboard %.5f m (%+.3f %%), residual heave %.2e m\n",
-                  c.packing, shift, sim.dt(), top, freeboard, 100 * (top / freeboard - 1), hi - lo);
+      std::printf(
+          "  %s shifted %+.2f m, dt = %.2e s: top %.5f m vs freeboard %.5f m (%+.3f %%), residual "
+          "heave %.2e m\n",
+          c.packing, shift, sim.dt(), top, freeboard, 100 * (top / freeboard - 1), hi - lo);
       EXPECT_NEAR(top, freeboard, 0.05 * freeboard) << c.packing << " shift " << shift;
       EXPECT_LT(hi - lo, 0.1 * std::abs(shift)) << c.packing << " not settled";
       EXPECT_EQ(sim.bonds_broken(), 0) << c.packing;

@@ -19,7 +19,8 @@ fs::path tiny_scene(const fs::path& dir) {
   std::ofstream f(p);
   f << "[ice]\nlength = 3.0\nwidth = 2.0\nthickness = 0.4\nparticle_diameter = 0.2\n\n"
     << "[ship]\nhull = \"" << test::source("assets/hulls/small-icebreaker.obj") << "\"\n"
-    << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.3\noutput_interval = 0.02\n";
+    << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.3\noutput_interval = "
+       "0.02\n";
   return p;
 }
 
@@ -36,8 +37,10 @@ void expect_self_contained(const std::string& html) {
 TEST(ReportCommand, RunFolderGivesOneSelfContainedPage) {
   const fs::path d = test::temp_dir("report-run");
   const fs::path run = d / "run";
-  ASSERT_EQ(test::icedem("run " + tiny_scene(d).string() + " --out " + run.string() + " --threads 1"), 0);
-  ASSERT_EQ(test::icedem("report " + run.string() + " --snapshots 0.1,0.2,5 --snapshot-size 320x180 --threads 1",
+  ASSERT_EQ(
+      test::icedem("run " + tiny_scene(d).string() + " --out " + run.string() + " --threads 1"), 0);
+  ASSERT_EQ(test::icedem("report " + run.string() +
+                             " --snapshots 0.1,0.2,5 --snapshot-size 320x180 --threads 1",
                          (d / "log.txt").string()),
             0)
       << test::slurp(d / "log.txt");
@@ -47,7 +50,8 @@ TEST(ReportCommand, RunFolderGivesOneSelfContainedPage) {
   EXPECT_NE(html.find("mean_resistance"), std::string::npos);
   // 5 s is past the 0.3 s run: listed as missing, not dropped.
   EXPECT_NE(html.find("snapshot at t = 5 s: past the end of the run"), std::string::npos);
-  EXPECT_NE(html.find("mean ice load along the water line"), std::string::npos) << "drawn, or missing with a reason";
+  EXPECT_NE(html.find("mean ice load along the water line"), std::string::npos)
+      << "drawn, or missing with a reason";
   if (plots_available()) {
     EXPECT_TRUE(fs::exists(run / "report-forces.png"));
     EXPECT_TRUE(fs::exists(run / "report-snapshot-0.1s.png"));
@@ -64,9 +68,11 @@ TEST(ReportCommand, RunFolderGivesOneSelfContainedPage) {
 TEST(ReportCommand, SweepFolderEmbedsTheSweepPlotAndTable) {
   const fs::path d = test::temp_dir("report-sweep");
   const fs::path out = d / "sweep";
-  ASSERT_EQ(test::icedem("sweep " + tiny_scene(d).string() + " --vary ship.speed=1.5,3 --jobs 2 --threads 1 --out " + out.string()),
+  ASSERT_EQ(test::icedem("sweep " + tiny_scene(d).string() +
+                         " --vary ship.speed=1.5,3 --jobs 2 --threads 1 --out " + out.string()),
             0);
-  ASSERT_EQ(test::icedem("report " + out.string(), (d / "log.txt").string()), 0) << test::slurp(d / "log.txt");
+  ASSERT_EQ(test::icedem("report " + out.string(), (d / "log.txt").string()), 0)
+      << test::slurp(d / "log.txt");
   const std::string html = test::slurp(out / "report.html");
   expect_self_contained(html);
   EXPECT_NE(html.find("sweep.csv"), std::string::npos);

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 TEST(RunDeterminism, OneAndTwoThreadsAndARepeatGiveIdenticalResults) {
   const auto d = temp_dir("determinism");
   // 0.8 s of tiny-ship, 0.4 s under the sanitizers (short_runs()).
-  const std::string scene = source("tests/scenes/tiny-ship.toml") + (short_runs() ? " --set run.duration=0.4" : "");
+  const std::string scene =
+      source("tests/scenes/tiny-ship.toml") + (short_runs() ? " --set run.duration=0.4" : "");
   ASSERT_EQ(icedem("run " + scene + " --threads 1 --out " + (d / "t1").string()), 0);
   ASSERT_EQ(icedem("run " + scene + " --threads 2 --out " + (d / "t2").string()), 0);
   ASSERT_EQ(icedem("run " + scene + " --threads 2 --out " + (d / "t2b").string()), 0);

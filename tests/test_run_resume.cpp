@@ -15,7 +15,9 @@ TEST(RunResume, StoppedAndResumedRunIsBitIdenticalToAnUninterruptedOne) {
   const auto d = temp_dir("resume");
   ASSERT_EQ(icedem("run " + kScene + " --threads 1 --out " + (d / "whole").string()), 0);
   // --until writes a checkpoint and exits 1 (incomplete), saying how to resume.
-  ASSERT_EQ(icedem("run " + kScene + " --threads 1 --until 0.4 --out " + (d / "split").string(), (d / "log").string()), 1);
+  ASSERT_EQ(icedem("run " + kScene + " --threads 1 --until 0.4 --out " + (d / "split").string(),
+                   (d / "log").string()),
+            1);
   EXPECT_NE(slurp(d / "log").find("--resume"), std::string::npos);
   EXPECT_NE(slurp(d / "split" / "summary.json").find("\"complete\": false"), std::string::npos);
   ASSERT_EQ(icedem("run --threads 1 --resume " + (d / "split").string()), 0);
@@ -59,8 +61,8 @@ TEST(RunResume, InterruptWritesACheckpointAndAnIncompleteSummary) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string scene = kScene;
-    execl(ICEDEM_BINARY, ICEDEM_BINARY, "run", scene.c_str(), "--threads", "1", "--set", "run.duration=1000", "--out",
-          out.c_str(), "--quiet", static_cast<char*>(nullptr));
+    execl(ICEDEM_BINARY, ICEDEM_BINARY, "run", scene.c_str(), "--threads", "1", "--set",
+          "run.duration=1000", "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait until the run has written its first rows, then interrupt it.
@@ -76,7 +78,8 @@ TEST(RunResume, InterruptWritesACheckpointAndAnIncompleteSummary) {
   EXPECT_NE(summary.find("\"complete\": false"), std::string::npos);
   EXPECT_NE(summary.find("interrupted at t ="), std::string::npos);
   // No file is left under a temporary name.
-  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
   fs::remove_all(d);
 }
 
@@ -93,15 +96,19 @@ namespace icedem::test {
 TEST(RunResume, HardKilledRunResumesFromItsLastWallClockCheckpointBitIdentically) {
   const auto d = temp_dir("sigkill");
   const std::string duration = short_runs() ? "1.5" : "3";
-  const std::string sets = "--set run.duration=" + duration + " --set run.checkpoint_wall_interval=0.2";
-  ASSERT_EQ(icedem("run " + kScene + " --threads 1 --quiet " + sets + " --out " + (d / "whole").string()), 0);
+  const std::string sets =
+      "--set run.duration=" + duration + " --set run.checkpoint_wall_interval=0.2";
+  ASSERT_EQ(
+      icedem("run " + kScene + " --threads 1 --quiet " + sets + " --out " + (d / "whole").string()),
+      0);
   const fs::path out = d / "killed";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string scene = kScene, o = out.string(), dur = "run.duration=" + duration;
-    execl(ICEDEM_BINARY, ICEDEM_BINARY, "run", scene.c_str(), "--threads", "1", "--quiet", "--set", dur.c_str(),
-          "--set", "run.checkpoint_wall_interval=0.2", "--out", o.c_str(), static_cast<char*>(nullptr));
+    execl(ICEDEM_BINARY, ICEDEM_BINARY, "run", scene.c_str(), "--threads", "1", "--quiet", "--set",
+          dur.c_str(), "--set", "run.checkpoint_wall_interval=0.2", "--out", o.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait for the second checkpoint (a new write time), then kill at once, with no warning.
@@ -113,8 +120,10 @@ TEST(RunResume, HardKilledRunResumesFromItsLastWallClockCheckpointBitIdentically
     std::error_code ec;
     const auto t = fs::last_write_time(ck, ec);
     if (ec) continue;
-    if (first == fs::file_time_type{}) first = t;
-    else second = t != first;
+    if (first == fs::file_time_type{})
+      first = t;
+    else
+      second = t != first;
   }
   ASSERT_TRUE(second) << "the run wrote no second checkpoint by wall clock";
   kill(pid, SIGKILL);
@@ -123,7 +132,8 @@ TEST(RunResume, HardKilledRunResumesFromItsLastWallClockCheckpointBitIdentically
   ASSERT_TRUE(WIFSIGNALED(st)) << "the run finished before it was killed; lengthen it";
   // What a hard kill leaves: the checkpoint, the unfinished .part files, no summary.
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  ASSERT_EQ(icedem("run --threads 1 --quiet --resume " + out.string(), (d / "resume.log").string()), 0)
+  ASSERT_EQ(icedem("run --threads 1 --quiet --resume " + out.string(), (d / "resume.log").string()),
+            0)
       << slurp(d / "resume.log");
   // It resumed from a checkpoint written mid-run, not from the start: at least 0.4 s of wall
   // clock in, whatever simulated time that is on a loaded machine (measured 0.04 s beside a

@@ -29,11 +29,11 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Case {
-  const char* name;      // tests/stress/<name>.toml
-  double tolerance;      // |balance drift| <= tolerance * E_in
-  double min_input_j;    // E_in must exceed this (J): the case must do something
-  const char* skip;      // non-null: a known engine bug, GTEST_SKIP with this reason
-  bool impact = false;   // impact-dominated: the watch may report the integrator's own error
+  const char* name;     // tests/stress/<name>.toml
+  double tolerance;     // |balance drift| <= tolerance * E_in
+  double min_input_j;   // E_in must exceed this (J): the case must do something
+  const char* skip;     // non-null: a known engine bug, GTEST_SKIP with this reason
+  bool impact = false;  // impact-dominated: the watch may report the integrator's own error
 };
 
 // Tolerances. The automatic step is 0.8 of the stated limit; velocity Verlet's energy error per
@@ -82,7 +82,9 @@ const Case kCases[] = {
 };
 
 // gtest prints a parameter with this; the default is a hex dump of the struct.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::string test_name(const ::testing::TestParamInfo<Case>& info) {
   std::string s = info.param.name;
@@ -103,7 +105,8 @@ TEST_P(StabilitySuite, AutomaticStepFinishesFiniteWithBoundedEnergy) {
   const auto d = temp_dir(std::string("stability-") + c.name);
   const std::string scene = source(std::string("tests/stress/") + c.name + ".toml");
   const fs::path log = d / "log.txt";
-  const int rc = icedem("run " + scene + " --threads 1 --quiet --out " + (d / "out").string(), log.string());
+  const int rc =
+      icedem("run " + scene + " --threads 1 --quiet --out " + (d / "out").string(), log.string());
   ASSERT_EQ(rc, 0) << slurp(log);
   const auto sum = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
   EXPECT_TRUE(sum["complete"].get<bool>()) << sum["status"];
@@ -116,12 +119,13 @@ TEST_P(StabilitySuite, AutomaticStepFinishesFiniteWithBoundedEnergy) {
   EXPECT_TRUE(forces.finite) << forces.first_bad;
   EXPECT_TRUE(energy.finite) << energy.first_bad;
 
-  const size_t ig = energy.col("gravity"), ib = energy.col("buoyancy"), iw = energy.col("hull_work"),
-               ie = energy.col("balance_error");
+  const size_t ig = energy.col("gravity"), ib = energy.col("buoyancy"),
+               iw = energy.col("hull_work"), ie = energy.col("balance_error");
   const auto& first = energy.rows.front();
   const auto& last = energy.rows.back();
   double released = 0;
-  for (const auto& r : energy.rows) released = std::max(released, (first[ig] + first[ib]) - (r[ig] + r[ib]));
+  for (const auto& r : energy.rows)
+    released = std::max(released, (first[ig] + first[ib]) - (r[ig] + r[ib]));
   const double e_in = std::max(last[iw], released);
   const double drift = last[ie] - first[ie];
   RecordProperty("dt", std::to_string(sum["dt"].get<double>()));
@@ -129,9 +133,12 @@ TEST_P(StabilitySuite, AutomaticStepFinishesFiniteWithBoundedEnergy) {
   RecordProperty("bonds_broken", std::to_string(sum["bonds_broken"].get<int>()));
   RecordProperty("balance_drift_j", std::to_string(drift));
   RecordProperty("energy_in_j", std::to_string(e_in));
-  std::printf("[stability] %s: dt %.4g s, %lld steps, %.1f s wall, %d of %d bonds broken, drift %.4g J of E_in %.4g J (%.3g %%)\n",
-              c.name, sum["dt"].get<double>(), sum["steps"].get<long long>(), sum["wall_seconds"].get<double>(),
-              sum["bonds_broken"].get<int>(), sum["bonds"].get<int>(), drift, e_in, 100 * drift / e_in);
+  std::printf(
+      "[stability] %s: dt %.4g s, %lld steps, %.1f s wall, %d of %d bonds broken, drift %.4g J of "
+      "E_in %.4g J (%.3g %%)\n",
+      c.name, sum["dt"].get<double>(), sum["steps"].get<long long>(),
+      sum["wall_seconds"].get<double>(), sum["bonds_broken"].get<int>(), sum["bonds"].get<int>(),
+      drift, e_in, 100 * drift / e_in);
   EXPECT_GT(e_in, c.min_input_j) << "the case put too little energy in to test the budget";
   EXPECT_LE(std::abs(drift), c.tolerance * e_in)
       << "balance_error drifted " << drift << " J; E_in = " << e_in << " J (hull work " << last[iw]
@@ -158,7 +165,8 @@ INSTANTIATE_TEST_SUITE_P(Stress, StabilitySuite, ::testing::ValuesIn(kCases), te
 TEST(StabilitySuiteRefusals, OverlappingStartBeyondWhatTheBondsCarryIsRefusedNamingTheLimit) {
   const auto d = temp_dir("stability-overlap");
   const fs::path log = d / "log.txt";
-  EXPECT_EQ(icedem("run " + source("tests/stress/overlap-start.toml") + " --threads 1 --out " + (d / "out").string(),
+  EXPECT_EQ(icedem("run " + source("tests/stress/overlap-start.toml") + " --threads 1 --out " +
+                       (d / "out").string(),
                    log.string()),
             2);
   const std::string msg = slurp(log);

@@ -26,7 +26,8 @@ struct EnergyRun {
 
 EnergyRun read_run(const fs::path& out) {
   const Csv e = read_csv(out / "energy.csv");
-  const size_t kinetic = e.col("kinetic"), hull = e.col("hull_work"), balance = e.col("balance_error");
+  const size_t kinetic = e.col("kinetic"), hull = e.col("hull_work"),
+               balance = e.col("balance_error");
   EnergyRun r;
   r.finite = e.finite && !e.rows.empty();  // no rows: nothing to trust
   if (!e.rows.empty()) {
@@ -43,7 +44,10 @@ EnergyRun read_run(const fs::path& out) {
 
 double stated_limit(const fs::path& d, const std::string& scene) {
   const fs::path out = d / "probe";
-  if (icedem("run " + scene + " --threads 1 --quiet --set run.duration=0.02 --set run.output_interval=0.02 --out " + out.string()) != 0) return NAN;
+  if (icedem("run " + scene +
+             " --threads 1 --quiet --set run.duration=0.02 --set run.output_interval=0.02 --out " +
+             out.string()) != 0)
+    return NAN;
   return nlohmann::json::parse(slurp(out / "summary.json"))["dt_limit"].get<double>();
 }
 
@@ -59,16 +63,19 @@ TEST(StabilityTimeStep, TwiceTheLimitBlowsUpUnprotectedAndIsRefusedProtected) {
   // ~0.04 s, and the stiffest mode (a compressed pair's bond and contact in parallel against
   // the wall) grows without bound.
   const fs::path x2 = d / "x2";
-  const int rc2 = icedem("run " + scene + " --threads 1 --quiet --set run.dt=" + exact(2 * limit) +
-                             " --set run.unprotected=true --set run.duration=0.3 --set run.output_interval=0.005"
-                             " --out " + x2.string(),
-                         (d / "x2.log").string());
+  const int rc2 = icedem(
+      "run " + scene + " --threads 1 --quiet --set run.dt=" + exact(2 * limit) +
+          " --set run.unprotected=true --set run.duration=0.3 --set run.output_interval=0.005"
+          " --out " +
+          x2.string(),
+      (d / "x2.log").string());
   // 1x over the same window, and on to 0.3 s with the hull in the ice (first touch ~0.04 s).
   const fs::path x1 = d / "x1";
-  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.dt=" + exact(limit) +
-                       " --set run.duration=0.3 --set run.output_interval=0.005 --out " + x1.string(),
-                   (d / "x1.log").string()),
-            0)
+  ASSERT_EQ(
+      icedem("run " + scene + " --threads 1 --quiet --set run.dt=" + exact(limit) +
+                 " --set run.duration=0.3 --set run.output_interval=0.005 --out " + x1.string(),
+             (d / "x1.log").string()),
+      0)
       << slurp(d / "x1.log");
   const EnergyRun r1 = read_run(x1);
   EXPECT_TRUE(r1.finite);
@@ -79,14 +86,15 @@ TEST(StabilityTimeStep, TwiceTheLimitBlowsUpUnprotectedAndIsRefusedProtected) {
   // The unprotected 2x run may finish (exit 0) or stop with a non-finite state; a crash is a bug.
   ASSERT_TRUE(rc2 == 0 || rc2 == 3) << "exit " << rc2 << ": " << slurp(d / "x2.log");
   const EnergyRun r2 = read_run(x2);
-  std::printf("[dt] limit %.6g s; 1x: KE max %.4g J, hull work %.4g J, drift %.4g J, %d of %d broken; "
-              "2x unprotected: exit %d, KE first %.4g J, KE max %.4g J, finite %d, %d of %d broken\n",
-              limit, r1.ke_max, r1.hull_work, r1.drift, r1.broken, r1.bonds, rc2, r2.ke_first, r2.ke_max,
-              static_cast<int>(r2.finite), r2.broken, r2.bonds);
+  std::printf(
+      "[dt] limit %.6g s; 1x: KE max %.4g J, hull work %.4g J, drift %.4g J, %d of %d broken; "
+      "2x unprotected: exit %d, KE first %.4g J, KE max %.4g J, finite %d, %d of %d broken\n",
+      limit, r1.ke_max, r1.hull_work, r1.drift, r1.broken, r1.bonds, rc2, r2.ke_first, r2.ke_max,
+      static_cast<int>(r2.finite), r2.broken, r2.bonds);
   // Blown up: non-finite, kinetic energy orders above the stable run's, every bond broken, or
   // more energy created than the hull put in (an unstable mode storing energy in the springs).
-  const bool blew_up = !r2.finite || r2.ke_max > 1e6 * std::max(r1.ke_max, 1.0) || r2.broken == r2.bonds ||
-                       std::abs(r2.drift) > r2.hull_work;
+  const bool blew_up = !r2.finite || r2.ke_max > 1e6 * std::max(r1.ke_max, 1.0) ||
+                       r2.broken == r2.bonds || std::abs(r2.drift) > r2.hull_work;
   EXPECT_TRUE(blew_up) << "2x the stated limit did not blow up: the limit is not the real one";
   // (Bond breakage alone is no criterion: the unstable mode may store its energy in contacts.)
 
@@ -96,7 +104,8 @@ TEST(StabilityTimeStep, TwiceTheLimitBlowsUpUnprotectedAndIsRefusedProtected) {
                    (d / "x2p.log").string()),
             2);
   const std::string msg = slurp(d / "x2p.log");
-  EXPECT_NE(msg.find("above the stable limit " + std::to_string(limit) + " s"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("above the stable limit " + std::to_string(limit) + " s"), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("run.dt"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(xp / "summary.json"));
   fs::remove_all(d);

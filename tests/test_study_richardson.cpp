@@ -17,7 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double f2(double h) { return 3.25 + 40.0 * h * h; }  // f0 + C h^2
+double f2(double h) {
+  return 3.25 + 40.0 * h * h;
+}  // f0 + C h^2
 
 TEST(StudyRichardson, SecondOrderDataGivesPTwoAndTheLimit) {
   const Richardson r = richardson(0.1, 0.2, 0.4, f2(0.1), f2(0.2), f2(0.4));
@@ -62,10 +64,12 @@ TEST(StudyCommand, ThreeTinyCasesInDtWriteTheTableAndAVerdict) {
     std::ofstream f(scene);
     f << "[ice]\nlength = 3.0\nwidth = 2.0\nthickness = 0.4\nparticle_diameter = 0.2\n\n"
       << "[ship]\nhull = \"" << test::source("assets/hulls/small-icebreaker.obj") << "\"\n"
-      << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.2\noutput_interval = 0.02\n";
+      << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.2\noutput_interval = "
+         "0.02\n";
   }
   const fs::path out = d / "study";
-  ASSERT_EQ(test::icedem("study " + scene.string() + " --vary run.dt=1.5e-5,3e-5,6e-5 --threads 1 --out " + out.string(),
+  ASSERT_EQ(test::icedem("study " + scene.string() +
+                             " --vary run.dt=1.5e-5,3e-5,6e-5 --threads 1 --out " + out.string(),
                          (d / "log.txt").string()),
             0)
       << test::slurp(d / "log.txt");
@@ -75,7 +79,8 @@ TEST(StudyCommand, ThreeTinyCasesInDtWriteTheTableAndAVerdict) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].rfind("case,run.dt,h_used,status,wall_seconds,", 0), 0u) << rows[0];
   EXPECT_NE(rows[0].find("changes_vs_finest"), std::string::npos);
-  EXPECT_NE(rows[0].find("mean_resistance_stderr_N"), std::string::npos) << "each case's sampling noise";
+  EXPECT_NE(rows[0].find("mean_resistance_stderr_N"), std::string::npos)
+      << "each case's sampling noise";
   EXPECT_NE(rows[1].find("(finest case)"), std::string::npos) << rows[1];
   // Refining the step changes nothing else.
   EXPECT_NE(rows[2].find("nothing else"), std::string::npos) << rows[2];

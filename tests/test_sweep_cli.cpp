@@ -27,7 +27,8 @@ fs::path tiny_scene(const fs::path& dir) {
   std::ofstream f(p);
   f << "[ice]\nlength = 3.0\nwidth = 2.0\nthickness = 0.4\nparticle_diameter = 0.2\n\n"
     << "[ship]\nhull = \"" << test::source("assets/hulls/small-icebreaker.obj") << "\"\n"
-    << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.3\noutput_interval = 0.02\n";
+    << "draft = 0.9\nspeed = 1.5\nstart_gap = 0.05\n\n[run]\nduration = 0.3\noutput_interval = "
+       "0.02\n";
   return p;
 }
 
@@ -66,7 +67,8 @@ TEST(SweepVary, ListsKeepTheirItemsAndBadSpecsAreRefused) {
 }
 
 TEST(SweepVary, SeveralAxesMakeAFullGridFirstAxisSlowest) {
-  const auto g = make_grid({parse_vary("ice.thickness=0.5,1"), parse_vary("ship.speed=1,2,3")}, "/tmp/x");
+  const auto g =
+      make_grid({parse_vary("ice.thickness=0.5,1"), parse_vary("ship.speed=1,2,3")}, "/tmp/x");
   ASSERT_EQ(g.size(), 6u);
   EXPECT_EQ(g[0].sets, (std::vector<std::string>{"ice.thickness=0.5", "ship.speed=1"}));
   EXPECT_EQ(g[2].sets, (std::vector<std::string>{"ice.thickness=0.5", "ship.speed=3"}));
@@ -78,9 +80,11 @@ TEST(SweepCommand, TwoTinyCasesSideBySideWriteBothRows) {
   const fs::path d = test::temp_dir("sweep-two");
   const fs::path scene = tiny_scene(d);
   const fs::path out = d / "sweep";
-  ASSERT_EQ(test::icedem("sweep " + scene.string() + " --vary ice.thickness=0.2,0.4 --jobs 2 --threads 1 --out " + out.string(),
-                         (d / "log.txt").string()),
-            0)
+  ASSERT_EQ(
+      test::icedem("sweep " + scene.string() +
+                       " --vary ice.thickness=0.2,0.4 --jobs 2 --threads 1 --out " + out.string(),
+                   (d / "log.txt").string()),
+      0)
       << test::slurp(d / "log.txt");
   const auto rows = lines(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u) << test::slurp(out / "sweep.csv");
@@ -97,7 +101,8 @@ TEST(SweepCommand, TwoTinyCasesSideBySideWriteBothRows) {
   EXPECT_NE(log.find("Lindqvist"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(out / "README.md"));
   // Two points make no fit worth the name: the README says why there is none.
-  EXPECT_NE(test::slurp(out / "README.md").find("No straight-line fit: it needs"), std::string::npos);
+  EXPECT_NE(test::slurp(out / "README.md").find("No straight-line fit: it needs"),
+            std::string::npos);
   EXPECT_NE(rows[0].find("mean_resistance_stderr_N"), std::string::npos);
   if (plots_available()) {
     EXPECT_TRUE(fs::exists(out / "sweep.png")) << log;
@@ -111,7 +116,8 @@ TEST(SweepCommand, FailingCaseIsReportedOthersGoOnAndRestartSkipsFinished) {
   const fs::path d = test::temp_dir("sweep-fail");
   const fs::path scene = tiny_scene(d);
   const fs::path out = d / "sweep";
-  const std::string cmd = "sweep " + scene.string() + " --vary ice.thickness=0.4,-1 --threads 1 --out " + out.string();
+  const std::string cmd =
+      "sweep " + scene.string() + " --vary ice.thickness=0.4,-1 --threads 1 --out " + out.string();
   EXPECT_EQ(test::icedem(cmd, (d / "log1.txt").string()), 1) << test::slurp(d / "log1.txt");
   auto rows = lines(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u) << test::slurp(out / "sweep.csv");
@@ -141,11 +147,16 @@ TEST(SweepCommand, FailingCaseIsReportedOthersGoOnAndRestartSkipsFinished) {
 TEST(SweepCommand, BadArgumentsAreBadInput) {
   const fs::path d = test::temp_dir("sweep-bad");
   const fs::path scene = tiny_scene(d);
-  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --out " + (d / "o").string()), 2);  // no --vary
-  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --vary no.such.key=1,2 --out " + (d / "o").string()), 2);
-  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --vary ice.thickness=1:0:1 --out " + (d / "o").string()), 2);
-  EXPECT_EQ(test::icedem("sweep " + (d / "missing.toml").string() + " --vary ice.thickness=1 --out " +
+  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --out " + (d / "o").string()),
+            2);  // no --vary
+  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --vary no.such.key=1,2 --out " +
                          (d / "o").string()),
+            2);
+  EXPECT_EQ(test::icedem("sweep " + scene.string() + " --vary ice.thickness=1:0:1 --out " +
+                         (d / "o").string()),
+            2);
+  EXPECT_EQ(test::icedem("sweep " + (d / "missing.toml").string() +
+                         " --vary ice.thickness=1 --out " + (d / "o").string()),
             2);
   fs::remove_all(d);
 }

@@ -70,7 +70,9 @@ class XmlParser {
     throw std::runtime_error("XML error at byte " + std::to_string(p_) + ": " + what);
   }
   bool peek(char c) const { return p_ < s_.size() && s_[p_] == c; }
-  bool starts(const char* t) const { return s_.compare(p_, std::char_traits<char>::length(t), t) == 0; }
+  bool starts(const char* t) const {
+    return s_.compare(p_, std::char_traits<char>::length(t), t) == 0;
+  }
   void ws() {
     while (p_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[p_]))) ++p_;
   }
@@ -91,12 +93,17 @@ class XmlParser {
   void misc() {
     for (;;) {
       ws();
-      if (starts("<!--")) skip_comment();
-      else if (starts("<?")) skip_pi();
-      else return;
+      if (starts("<!--"))
+        skip_comment();
+      else if (starts("<?"))
+        skip_pi();
+      else
+        return;
     }
   }
-  static bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; }
+  static bool name_start(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':';
+  }
   static bool name_char(char c) {
     return name_start(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.';
   }
@@ -117,13 +124,20 @@ class XmlParser {
       const size_t e = raw.find(';', i);
       if (e == std::string::npos) fail("bare '&'");
       const std::string ent = raw.substr(i + 1, e - i - 1);
-      if (ent == "amp") o += '&';
-      else if (ent == "lt") o += '<';
-      else if (ent == "gt") o += '>';
-      else if (ent == "quot") o += '"';
-      else if (ent == "apos") o += '\'';
-      else if (ent.size() > 1 && ent[0] == '#') o += '?';
-      else fail("unknown entity &" + ent + ";");
+      if (ent == "amp")
+        o += '&';
+      else if (ent == "lt")
+        o += '<';
+      else if (ent == "gt")
+        o += '>';
+      else if (ent == "quot")
+        o += '"';
+      else if (ent == "apos")
+        o += '\'';
+      else if (ent.size() > 1 && ent[0] == '#')
+        o += '?';
+      else
+        fail("unknown entity &" + ent + ";");
       i = e;
     }
     return o;
@@ -169,10 +183,14 @@ class XmlParser {
         expect('>');
         return n;
       }
-      if (starts("<!--")) skip_comment();
-      else if (starts("<?")) skip_pi();
-      else if (starts("<![CDATA[")) fail("CDATA not expected in VTK files");
-      else n->children.push_back(element());
+      if (starts("<!--"))
+        skip_comment();
+      else if (starts("<?"))
+        skip_pi();
+      else if (starts("<![CDATA["))
+        fail("CDATA not expected in VTK files");
+      else
+        n->children.push_back(element());
     }
   }
 };
@@ -196,7 +214,8 @@ std::vector<double> numbers(const XmlNode& a) {
   for (std::string tok; in >> tok;) {
     char* end = nullptr;
     const double v = std::strtod(tok.c_str(), &end);
-    if (end != tok.c_str() + tok.size()) throw std::runtime_error("not a number in " + a.attr("Name") + ": " + tok);
+    if (end != tok.c_str() + tok.size())
+      throw std::runtime_error("not a number in " + a.attr("Name") + ": " + tok);
     out.push_back(v);
   }
   return out;
@@ -239,7 +258,8 @@ Piece check_vtp(const fs::path& path) {
   EXPECT_EQ(std::stoll(pc.attr("NumberOfStrips")), 0);
   const long long ncells = r.verts + r.lines + r.polys;
   const XmlNode* pts = pc.child("Points");
-  if (!pts || pts->all("DataArray").size() != 1) throw std::runtime_error("Points needs one DataArray");
+  if (!pts || pts->all("DataArray").size() != 1)
+    throw std::runtime_error("Points needs one DataArray");
   const XmlNode& pa = *pts->all("DataArray")[0];
   EXPECT_EQ(components(pa), 3);
   r.xyz = numbers(pa);
@@ -247,16 +267,19 @@ Piece check_vtp(const fs::path& path) {
   if (const XmlNode* pd = pc.child("PointData"))
     for (const auto* a : pd->all("DataArray")) {
       r.point_data[a->attr("Name")] = numbers(*a);
-      EXPECT_EQ(static_cast<long long>(r.point_data[a->attr("Name")].size()), components(*a) * r.points)
+      EXPECT_EQ(static_cast<long long>(r.point_data[a->attr("Name")].size()),
+                components(*a) * r.points)
           << "point data " << a->attr("Name");
     }
   if (const XmlNode* cd = pc.child("CellData"))
     for (const auto* a : cd->all("DataArray")) {
       r.cell_data[a->attr("Name")] = numbers(*a);
-      EXPECT_EQ(static_cast<long long>(r.cell_data[a->attr("Name")].size()), components(*a) * ncells)
+      EXPECT_EQ(static_cast<long long>(r.cell_data[a->attr("Name")].size()),
+                components(*a) * ncells)
           << "cell data " << a->attr("Name");
     }
-  const std::pair<const char*, long long> kinds[] = {{"Verts", r.verts}, {"Lines", r.lines}, {"Polys", r.polys}};
+  const std::pair<const char*, long long> kinds[] = {
+      {"Verts", r.verts}, {"Lines", r.lines}, {"Polys", r.polys}};
   for (const auto& [tag, count] : kinds) {
     const XmlNode* c = pc.child(tag);
     if (count == 0 && !c) continue;
@@ -297,13 +320,15 @@ std::vector<std::pair<double, std::string>> check_pvd(const fs::path& path) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("icedem_vtk_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("icedem_vtk_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
 
 void expect_no_temp_files(const fs::path& d) {
-  for (const auto& e : fs::directory_iterator(d)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
 }
 
 // A handmade view: 4 particles, 3 bonds of which one is broken, 2 triangles.
@@ -346,8 +371,9 @@ struct SmallView {
 
 TEST(XmlChecker, RejectsMalformedXml) {
   EXPECT_NO_THROW(XmlParser("<?xml version=\"1.0\"?>\n<a x=\"1\"><b/>t&amp;</a>\n").parse());
-  for (const char* bad : {"<a>", "<a></b>", "<a x=1/>", "<a x=\"1\" x=\"2\"/>", "<a>&</a>", "<a/><b/>",
-                          "<a x=\"<\"/>", "<a>&foo;</a>", "", "<a", "<a x=\"1\"y=\"2\"/>"})
+  for (const char* bad :
+       {"<a>", "<a></b>", "<a x=1/>", "<a x=\"1\" x=\"2\"/>", "<a>&</a>", "<a/><b/>",
+        "<a x=\"<\"/>", "<a>&foo;</a>", "", "<a", "<a x=\"1\"y=\"2\"/>"})
     EXPECT_THROW(XmlParser(bad).parse(), std::runtime_error) << bad;
 }
 
@@ -465,7 +491,8 @@ TEST(VtkWriter, RealSimulationSeriesWithHull) {
   }
   // A system parser agrees, when one is installed (xmllint from libxml2-utils).
   if (std::system("command -v xmllint > /dev/null 2>&1") == 0) {
-    const std::string cmd = "xmllint --noout " + (d / "*.vtp").string() + " " + (d / "*.pvd").string();
+    const std::string cmd =
+        "xmllint --noout " + (d / "*.vtp").string() + " " + (d / "*.pvd").string();
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   expect_no_temp_files(d);
@@ -476,9 +503,10 @@ TEST(VtkWriter, RealSimulationSeriesWithHull) {
 // and one at the end, with the run's particle, intact-bond and triangle counts.
 TEST(VtkWriter, RunWithVtkEveryWritesASeriesParaViewCanOpen) {
   const fs::path d = fresh_dir("run");
-  const std::string cmd = std::string(ICEDEM_BINARY) + " run " + ICEDEM_SOURCE_DIR +
-                          "/tests/scenes/tiny-ship.toml --threads 1 --quiet --vtk-every 0.2 --out " + d.string() +
-                          " > " + (d.string() + ".log") + " 2>&1";
+  const std::string cmd =
+      std::string(ICEDEM_BINARY) + " run " + ICEDEM_SOURCE_DIR +
+      "/tests/scenes/tiny-ship.toml --threads 1 --quiet --vtk-every 0.2 --out " + d.string() +
+      " > " + (d.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d.string() + ".log");
   const std::string summary = slurp(d / "summary.json");
   auto field = [&](const std::string& key) {
@@ -486,7 +514,8 @@ TEST(VtkWriter, RunWithVtkEveryWritesASeriesParaViewCanOpen) {
     if (at == std::string::npos) throw std::runtime_error("summary.json lacks " + key);
     return std::stoll(summary.substr(at + key.size() + 4));
   };
-  const long long particles = field("particles"), bonds = field("bonds"), broken = field("bonds_broken");
+  const long long particles = field("particles"), bonds = field("bonds"),
+                  broken = field("bonds_broken");
   const double dt = std::stod(summary.substr(summary.find("\"dt\": ") + 6));
   const fs::path v = d / "vtk";
   const auto steps = check_pvd(v / "particles.pvd");

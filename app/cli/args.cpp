@@ -47,7 +47,8 @@ bool Args::parse(int argc, char** argv) {
       }
       if (opt->takes_value) {
         if (!inline_value) {
-          if (a + 1 >= argc) throw ArgError(command_ + ": option --" + name + " needs a value " + opt->metavar);
+          if (a + 1 >= argc)
+            throw ArgError(command_ + ": option --" + name + " needs a value " + opt->metavar);
           value = argv[++a];
         }
         auto& v = values_[name];
@@ -59,7 +60,8 @@ bool Args::parse(int argc, char** argv) {
       }
     } else {
       if (npos >= pos_.size())
-        throw ArgError(command_ + ": unexpected argument '" + s + "' (see " + command_ + " --help)");
+        throw ArgError(command_ + ": unexpected argument '" + s + "' (see " + command_ +
+                       " --help)");
       values_[pos_[npos++].name] = {s};
     }
   }
@@ -70,7 +72,8 @@ bool Args::parse(int argc, char** argv) {
 }
 
 std::string Args::get(const std::string& name) const {
-  if (auto it = values_.find(name); it != values_.end() && !it->second.empty()) return it->second.back();
+  if (auto it = values_.find(name); it != values_.end() && !it->second.empty())
+    return it->second.back();
   for (const auto& o : opts_)
     if (o.name == name) return o.def;
   return "";
@@ -81,7 +84,9 @@ std::vector<std::string> Args::all(const std::string& name) const {
   return {};
 }
 
-bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+bool Args::has(const std::string& name) const {
+  return values_.count(name) > 0;
+}
 
 double Args::number(const std::string& name) const {
   const std::string s = get(name);
@@ -106,12 +111,14 @@ std::string Args::help() const {
   o << "usage: " << usage_ << "\n\n" << summary_ << "\n";
   if (!pos_.empty()) {
     o << "\narguments:\n";
-    for (const auto& p : pos_) o << "  " << p.name << (p.optional ? " (optional)" : "") << "\n      " << p.help << "\n";
+    for (const auto& p : pos_)
+      o << "  " << p.name << (p.optional ? " (optional)" : "") << "\n      " << p.help << "\n";
   }
   o << "\noptions:\n";
   for (const auto& op : opts_) {
     o << "  --" << op.name << (op.takes_value ? " " + op.metavar : "") << "\n      " << op.help;
-    o << " [default: " << (op.def.empty() ? "none" : op.def) << "]" << (op.repeatable ? " (repeatable)" : "") << "\n";
+    o << " [default: " << (op.def.empty() ? "none" : op.def) << "]"
+      << (op.repeatable ? " (repeatable)" : "") << "\n";
   }
   return o.str();
 }

@@ -30,9 +30,9 @@ class Args {
 
   std::string get(const std::string& name) const;  // value or default
   std::vector<std::string> all(const std::string& name) const;
-  bool has(const std::string& name) const;         // given on the command line
-  double number(const std::string& name) const;    // throws ArgError naming the option
-  int integer(const std::string& name) const;      // throws ArgError naming the option
+  bool has(const std::string& name) const;       // given on the command line
+  double number(const std::string& name) const;  // throws ArgError naming the option
+  int integer(const std::string& name) const;    // throws ArgError naming the option
   std::string help() const;
 
  private:

@@ -21,11 +21,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/hull_waterline.h"
-#include "analysis/statistics.h"
-#include "cli/csv.h"
 #include "analysis/lindqvist.h"
 #include "analysis/riska.h"
+#include "analysis/statistics.h"
 #include "cli/args.h"
+#include "cli/csv.h"
 #include "geometry/mesh.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
@@ -92,7 +92,8 @@ std::vector<std::string> parse_value_spec(const std::string& spec) {
     double lo = 0, hi = 0, step = 0;
     if (parts.size() != 3 || !parse_double(parts[0], &lo) || !parse_double(parts[1], &hi) ||
         !parse_double(parts[2], &step))
-      throw ArgError("range '" + spec + "' must be lo:hi:step with three numbers, e.g. 0.5:1.1:0.1");
+      throw ArgError("range '" + spec +
+                     "' must be lo:hi:step with three numbers, e.g. 0.5:1.1:0.1");
     if (!(step > 0)) throw ArgError("range '" + spec + "': step must be > 0");
     if (hi < lo) throw ArgError("range '" + spec + "': hi must be >= lo");
     const double count = std::floor((hi - lo) / step + 1e-6);
@@ -115,7 +116,8 @@ std::vector<std::string> parse_value_spec(const std::string& spec) {
 VaryAxis parse_vary(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ArgError("--vary '" + arg + "' must be KEY=LIST or KEY=lo:hi:step, e.g. ice.thickness=0.5:1.1:0.1");
+    throw ArgError("--vary '" + arg +
+                   "' must be KEY=LIST or KEY=lo:hi:step, e.g. ice.thickness=0.5:1.1:0.1");
   VaryAxis a;
   a.key = trim(arg.substr(0, eq));
   try {
@@ -208,7 +210,8 @@ CaseSummary read_summary(const std::string& path) {
   if (!j.is_object()) return s;
   s.present = true;
   s.complete = j.value("complete", false);
-  if (auto it = j.find("status"); it != j.end() && it->is_string()) s.status = it->get<std::string>();
+  if (auto it = j.find("status"); it != j.end() && it->is_string())
+    s.status = it->get<std::string>();
   s.mean_resistance = num(j, "mean_resistance");
   s.max_resistance = num(j, "max_resistance");
   s.std_resistance = num(j, "std_resistance");
@@ -219,7 +222,8 @@ CaseSummary read_summary(const std::string& path) {
       double t1 = kNaN;
       window(*e, &s.leave_t0, &t1);
     }
-    if (auto e = it->find("leaving_start"); e != it->end() && e->is_number()) s.leave_t0 = e->get<double>();
+    if (auto e = it->find("leaving_start"); e != it->end() && e->is_number())
+      s.leave_t0 = e->get<double>();
   }
   s.bonds_broken = num(j, "bonds_broken");
   s.bonds = num(j, "bonds");
@@ -251,7 +255,9 @@ int core_count() {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 std::string last_line(const std::string& path) {
   std::ifstream f(path);
@@ -319,8 +325,8 @@ std::vector<CaseOutcome> run_cases(const RunnerOptions& opt, const std::vector<C
         o.skipped = true;
         o.status = s.status.empty() ? "complete" : s.status;
         o.summary = s;
-        std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: already complete, skipped\n", opt.tag.c_str(), width, k + 1,
-                     cases.size(), describe(c).c_str());
+        std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: already complete, skipped\n",
+                     opt.tag.c_str(), width, k + 1, cases.size(), describe(c).c_str());
         return;
       }
     }
@@ -330,12 +336,18 @@ std::vector<CaseOutcome> run_cases(const RunnerOptions& opt, const std::vector<C
       write_file_atomic((dir / "case.json").string(), rec.dump(2) + "\n");
     } catch (const OutputError& e) {
       o.status = std::string("failed: ") + e.what();
-      std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: %s\n", opt.tag.c_str(), width, k + 1, cases.size(),
-                   describe(c).c_str(), o.status.c_str());
+      std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: %s\n", opt.tag.c_str(), width, k + 1,
+                   cases.size(), describe(c).c_str(), o.status.c_str());
       return;
     }
-    std::vector<std::string> argv_s = {opt.exe, "run", scene_abs, "--out", c.dir,
-                                       "--threads", std::to_string(std::max(1, opt.threads)), "--quiet"};
+    std::vector<std::string> argv_s = {opt.exe,
+                                       "run",
+                                       scene_abs,
+                                       "--out",
+                                       c.dir,
+                                       "--threads",
+                                       std::to_string(std::max(1, opt.threads)),
+                                       "--quiet"};
     for (const auto& s : opt.common_sets) argv_s.push_back("--set"), argv_s.push_back(s);
     for (const auto& s : c.sets) argv_s.push_back("--set"), argv_s.push_back(s);
     std::vector<char*> argv;
@@ -364,8 +376,8 @@ std::vector<CaseOutcome> run_cases(const RunnerOptions& opt, const std::vector<C
       return;
     }
     running[pid] = {k, std::chrono::steady_clock::now()};
-    std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: started\n", opt.tag.c_str(), width, k + 1, cases.size(),
-                 describe(c).c_str());
+    std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: started\n", opt.tag.c_str(), width, k + 1,
+                 cases.size(), describe(c).c_str());
     std::fflush(opt.log);
   };
 
@@ -374,26 +386,40 @@ std::vector<CaseOutcome> run_cases(const RunnerOptions& opt, const std::vector<C
     running.erase(pid);
     const CaseSpec& c = cases[r.index];
     CaseOutcome& o = out[r.index];
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
     o.summary = read_summary((fs::path(c.dir) / "summary.json").string());
     const std::string log_path = (fs::path(c.dir) / "run.log").string();
     if (WIFEXITED(st)) {
       o.exit_code = WEXITSTATUS(st);
-      const std::string why = o.summary.present && !o.summary.status.empty() ? o.summary.status : last_line(log_path);
+      const std::string why =
+          o.summary.present && !o.summary.status.empty() ? o.summary.status : last_line(log_path);
       switch (o.exit_code) {
-        case 0: o.status = o.summary.status.empty() ? "complete" : o.summary.status; break;
-        case 2: o.status = "bad input: " + last_line(log_path); break;
-        case 3: o.status = why.rfind("diverged", 0) == 0 ? why : "diverged: " + why; break;
-        case 127: o.status = "failed: " + last_line(log_path); break;
-        default: o.status = "failed (exit " + std::to_string(o.exit_code) + "): " + why; break;
+        case 0:
+          o.status = o.summary.status.empty() ? "complete" : o.summary.status;
+          break;
+        case 2:
+          o.status = "bad input: " + last_line(log_path);
+          break;
+        case 3:
+          o.status = why.rfind("diverged", 0) == 0 ? why : "diverged: " + why;
+          break;
+        case 127:
+          o.status = "failed: " + last_line(log_path);
+          break;
+        default:
+          o.status = "failed (exit " + std::to_string(o.exit_code) + "): " + why;
+          break;
       }
     } else if (WIFSIGNALED(st)) {
       o.exit_code = 128 + WTERMSIG(st);
-      o.status = std::string("killed by signal ") + std::to_string(WTERMSIG(st)) + " (" + strsignal(WTERMSIG(st)) + ")";
+      o.status = std::string("killed by signal ") + std::to_string(WTERMSIG(st)) + " (" +
+                 strsignal(WTERMSIG(st)) + ")";
     }
-    if (o.exit_code == 0 && !(o.summary.present && o.summary.complete)) o.status = "failed: exit 0 but no complete summary.json";
-    std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: %s after %.1f s\n", opt.tag.c_str(), width, r.index + 1,
-                 cases.size(), describe(c).c_str(), o.status.c_str(), secs);
+    if (o.exit_code == 0 && !(o.summary.present && o.summary.complete))
+      o.status = "failed: exit 0 but no complete summary.json";
+    std::fprintf(opt.log, "[%s] case %0*zu/%zu %s: %s after %.1f s\n", opt.tag.c_str(), width,
+                 r.index + 1, cases.size(), describe(c).c_str(), o.status.c_str(), secs);
     std::fflush(opt.log);
   };
 
@@ -401,10 +427,12 @@ std::vector<CaseOutcome> run_cases(const RunnerOptions& opt, const std::vector<C
   size_t next = 0;
   bool stopping = false;
   while (next < cases.size() || !running.empty()) {
-    while (!stopping && !g_stop && static_cast<int>(running.size()) < jobs && next < cases.size()) launch(next++);
+    while (!stopping && !g_stop && static_cast<int>(running.size()) < jobs && next < cases.size())
+      launch(next++);
     if (g_stop && !stopping) {
       stopping = true;
-      std::fprintf(opt.log, "[%s] interrupted: stopping %zu running case(s)\n", opt.tag.c_str(), running.size());
+      std::fprintf(opt.log, "[%s] interrupted: stopping %zu running case(s)\n", opt.tag.c_str(),
+                   running.size());
       for (const auto& [pid, r] : running) kill(pid, SIGTERM);
     }
     if (running.empty()) break;
@@ -485,7 +513,8 @@ MeshCut cut_mesh(const std::string& path, double draft) {
     }
     if (std::regex_search(line, mt, angles)) {
       const double phi = as_number(mt[1]), alpha = as_number(mt[2]);
-      if (phi > 0 && phi < 90 && alpha > 0 && alpha < 90) m.phi = phi, m.alpha = alpha, m.header = true;
+      if (phi > 0 && phi < 90 && alpha > 0 && alpha < 90)
+        m.phi = phi, m.alpha = alpha, m.header = true;
     }
   }
   cache[key] = m;
@@ -515,19 +544,24 @@ HullDims hull_dims(const Params& p) {
   d.entrance_angle_deg = m.alpha;
   d.angles_from_header = m.header;
   char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "%s cut at z = ship.draft = %g m: L_wl = %.3g m, B = %.3g m, L_bow = %.3g m; phi = %g deg, "
-                "alpha = %g deg %s",
-                fs::path(path).filename().c_str(), p.ship.draft, d.length_wl, d.beam, d.bow_length, d.stem_angle_deg,
-                d.entrance_angle_deg, m.header ? "(OBJ header)" : "(assumed, validation.md)");
+  std::snprintf(
+      buf, sizeof buf,
+      "%s cut at z = ship.draft = %g m: L_wl = %.3g m, B = %.3g m, L_bow = %.3g m; phi = %g deg, "
+      "alpha = %g deg %s",
+      fs::path(path).filename().c_str(), p.ship.draft, d.length_wl, d.beam, d.bow_length,
+      d.stem_angle_deg, d.entrance_angle_deg,
+      m.header ? "(OBJ header)" : "(assumed, validation.md)");
   d.source = buf;
   // Cross-check against the wedge formula when the OBJ header gives the hull spec.
-  if (std::isfinite(m.header_L) && std::isfinite(m.header_B) && std::isfinite(m.header_H) && m.header) {
+  if (std::isfinite(m.header_L) && std::isfinite(m.header_B) && std::isfinite(m.header_H) &&
+      m.header) {
     try {
-      const auto w = analysis::wedge_hull_waterline(m.header_L, m.header_B, m.header_H, p.ship.draft, m.phi, m.alpha);
+      const auto w = analysis::wedge_hull_waterline(m.header_L, m.header_B, m.header_H,
+                                                    p.ship.draft, m.phi, m.alpha);
       if (std::abs(w.waterline_length_m - d.length_wl) > 0.02 * d.length_wl ||
           std::abs(m.header_B - d.beam) > 0.02 * d.beam)
-        d.source += "; differs from the wedge formula's L_wl = " + fmt(w.waterline_length_m, 4) + " m";
+        d.source +=
+            "; differs from the wedge formula's L_wl = " + fmt(w.waterline_length_m, 4) + " m";
     } catch (const std::invalid_argument&) {
     }
   }
@@ -581,8 +615,8 @@ Reference reference_resistance(const Params& p, const ReferenceAssumptions& a) {
 
 Richardson richardson(double h1, double h2, double h3, double f1, double f2, double f3) {
   Richardson R;
-  if (!(std::isfinite(h1) && std::isfinite(h2) && std::isfinite(h3) && std::isfinite(f1) && std::isfinite(f2) &&
-        std::isfinite(f3))) {
+  if (!(std::isfinite(h1) && std::isfinite(h2) && std::isfinite(h3) && std::isfinite(f1) &&
+        std::isfinite(f2) && std::isfinite(f3))) {
     R.note = "missing values";
     return R;
   }
@@ -607,7 +641,9 @@ Richardson richardson(double h1, double h2, double h3, double f1, double f2, dou
     p = std::log(q) / std::log(r21);
   } else {
     // g(p) = (h3^p - h2^p) / (h2^p - h1^p) rises with p (from ln(r32)/ln(r21)-ish at 0).
-    auto g = [&](double pp) { return (std::pow(h3, pp) - std::pow(h2, pp)) / (std::pow(h2, pp) - std::pow(h1, pp)); };
+    auto g = [&](double pp) {
+      return (std::pow(h3, pp) - std::pow(h2, pp)) / (std::pow(h2, pp) - std::pow(h1, pp));
+    };
     double lo = 1e-6, hi = 30;
     if (q <= g(lo) || q >= g(hi)) {
       R.note = "not in asymptotic range (no order p in (0, 30) fits)";
@@ -621,13 +657,15 @@ Richardson richardson(double h1, double h2, double h3, double f1, double f2, dou
   }
   R.p = p;
   if (!(p > 0)) {
-    R.note = "not in asymptotic range (p = " + fmt(p, 3) + " <= 0: the differences grow as h shrinks)";
+    R.note =
+        "not in asymptotic range (p = " + fmt(p, 3) + " <= 0: the differences grow as h shrinks)";
     return R;
   }
   const double C = d21 / (std::pow(h2, p) - std::pow(h1, p));
   R.extrapolated = f1 - C * std::pow(h1, p);
   R.ok = true;
-  if (p < 0.5 || p > 6) R.note = "p = " + fmt(p, 3) + " is far from any scheme's order: treat with caution";
+  if (p < 0.5 || p > 6)
+    R.note = "p = " + fmt(p, 3) + " is far from any scheme's order: treat with caution";
   return R;
 }
 

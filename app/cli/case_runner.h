@@ -44,20 +44,20 @@ double as_number(const std::string& s);
 
 // What a case's summary.json says (NaN / -1 / "" where a key is missing or null).
 struct CaseSummary {
-  bool present = false;       // summary.json exists and parsed
+  bool present = false;  // summary.json exists and parsed
   bool complete = false;
   std::string status;
   double mean_resistance = kNaN, max_resistance = kNaN, std_resistance = kNaN;  // N
-  double steady_t0 = kNaN, steady_t1 = kNaN;                                     // s
-  double enter_t0 = kNaN, enter_t1 = kNaN, leave_t0 = kNaN;                      // s
+  double steady_t0 = kNaN, steady_t1 = kNaN;                                    // s
+  double enter_t0 = kNaN, enter_t1 = kNaN, leave_t0 = kNaN;                     // s
   double bonds_broken = kNaN, bonds = kNaN, particles = kNaN, layers = kNaN;
   double particle_diameter = kNaN;  // m, what the lattice used
   double dt = kNaN;                 // s, the step used
   double steps = kNaN;
-  double wall_seconds = kNaN;       // s
+  double wall_seconds = kNaN;  // s
   double threads = kNaN;
-  double breaking_length = kNaN;    // m, once `icedem run` writes it
-  double t_end = kNaN;              // s
+  double breaking_length = kNaN;  // m, once `icedem run` writes it
+  double t_end = kNaN;            // s
 };
 CaseSummary read_summary(const std::string& path);
 
@@ -67,19 +67,19 @@ CaseSummary read_summary(const std::string& path);
 double steady_mean_stderr(const std::string& case_dir, const CaseSummary& s);
 
 struct RunnerOptions {
-  std::string exe;                  // the icedem binary (self_exe())
-  std::string scene;                // scene file
+  std::string exe;                       // the icedem binary (self_exe())
+  std::string scene;                     // scene file
   std::vector<std::string> common_sets;  // --set for every case, before the case's own
-  int jobs = 1;                     // cases side by side
-  int threads = 1;                  // --threads of each child
-  std::string tag = "sweep";        // prefix of progress lines
-  FILE* log = stdout;               // progress lines
+  int jobs = 1;                          // cases side by side
+  int threads = 1;                       // --threads of each child
+  std::string tag = "sweep";             // prefix of progress lines
+  FILE* log = stdout;                    // progress lines
 };
 
 struct CaseOutcome {
-  bool skipped = false;   // a complete earlier result was kept (restart)
-  int exit_code = -1;     // of the child; -1 when skipped or not started
-  std::string status;     // "complete", "bad input: ...", "diverged: ...", "failed: ...", ...
+  bool skipped = false;  // a complete earlier result was kept (restart)
+  int exit_code = -1;    // of the child; -1 when skipped or not started
+  std::string status;    // "complete", "bad input: ...", "diverged: ...", "failed: ...", ...
   CaseSummary summary;
 };
 
@@ -102,14 +102,14 @@ int core_count();
 
 struct HullDims {
   bool ok = false;
-  std::string source;           // how they were found, for legends and READMEs
-  std::string error;            // why not, when !ok
-  double length_wl = 0;         // m, waterline length (x_max - x_min at the water line)
-  double beam = 0;              // m, 2 * largest |y| at the water line
-  double bow_length = 0;        // m, waterline stem to full beam
-  double parallel_midbody = 0;  // m, waterline length - bow length
-  double draft = 0;             // m, ship.draft
-  double stem_angle_deg = 30;   // phi, from the OBJ header of `icedem hull` or assumed 30
+  std::string source;              // how they were found, for legends and READMEs
+  std::string error;               // why not, when !ok
+  double length_wl = 0;            // m, waterline length (x_max - x_min at the water line)
+  double beam = 0;                 // m, 2 * largest |y| at the water line
+  double bow_length = 0;           // m, waterline stem to full beam
+  double parallel_midbody = 0;     // m, waterline length - bow length
+  double draft = 0;                // m, ship.draft
+  double stem_angle_deg = 30;      // phi, from the OBJ header of `icedem hull` or assumed 30
   double entrance_angle_deg = 30;  // alpha, likewise
   bool angles_from_header = false;
 };
@@ -135,10 +135,10 @@ Reference reference_resistance(const Params& p, const ReferenceAssumptions& a);
 // ---- convergence ---------------------------------------------------------------------
 
 struct Richardson {
-  bool ok = false;          // p and extrapolated are meaningful
-  double p = kNaN;          // observed order
+  bool ok = false;             // p and extrapolated are meaningful
+  double p = kNaN;             // observed order
   double extrapolated = kNaN;  // f at h -> 0
-  std::string note;         // why not, e.g. "not in asymptotic range (non-monotone)"
+  std::string note;            // why not, e.g. "not in asymptotic range (non-monotone)"
 };
 // From the three finest cases h1 < h2 < h3 with values f1, f2, f3, assuming
 // f(h) = f0 + C h^p. For a constant ratio r = h2/h1 = h3/h2, p = ln((f3-f2)/(f2-f1)) / ln r

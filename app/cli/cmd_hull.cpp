@@ -9,11 +9,14 @@
 namespace icedem::cli {
 
 int cmd_hull(int argc, char** argv) {
-  Args args("icedem hull", "icedem hull --out FILE.obj [--length L] [--beam B] [--depth H] [--draft T] [--stem-angle DEG] [--entrance-angle DEG] [--cell M]",
-            "Generates a closed icebreaker hull with outward normals: wall sides, flat bottom, transom\n"
-            "stern and a wedge bow of two planes set by the stem angle (from horizontal) and the\n"
-            "waterline entrance half-angle. Origin on the centre line at the keel, midships; x forward,\n"
-            "y to port, z up; metres. The defaults are the seed's Table 1 and validation.md's angles.");
+  Args args(
+      "icedem hull",
+      "icedem hull --out FILE.obj [--length L] [--beam B] [--depth H] [--draft T] [--stem-angle "
+      "DEG] [--entrance-angle DEG] [--cell M]",
+      "Generates a closed icebreaker hull with outward normals: wall sides, flat bottom, transom\n"
+      "stern and a wedge bow of two planes set by the stem angle (from horizontal) and the\n"
+      "waterline entrance half-angle. Origin on the centre line at the keel, midships; x forward,\n"
+      "y to port, z up; metres. The defaults are the seed's Table 1 and validation.md's angles.");
   HullSpec s;
   args.option("out", "FILE", "", "output OBJ file");
   args.option("length", "M", "160", "length L, stem at deck to transom (m)");
@@ -35,14 +38,17 @@ int cmd_hull(int argc, char** argv) {
     s.cell = args.number("cell");
     const TriMesh m = generate_hull(s);
     char header[512];
-    std::snprintf(header, sizeof header,
-                  "IceDEM parametric icebreaker hull (icedem hull)\nL = %g m, B = %g m, H = %g m, design draft %g m\n"
-                  "stem angle %g deg, entrance half-angle %g deg, cell %g m\n"
-                  "frame: origin keel/midships/centre line, x forward, y port, z up, metres\n%d triangles",
-                  s.length, s.beam, s.depth, s.draft, s.stem_angle_deg, s.entrance_angle_deg, s.cell, m.size());
+    std::snprintf(
+        header, sizeof header,
+        "IceDEM parametric icebreaker hull (icedem hull)\nL = %g m, B = %g m, H = %g m, design "
+        "draft %g m\n"
+        "stem angle %g deg, entrance half-angle %g deg, cell %g m\n"
+        "frame: origin keel/midships/centre line, x forward, y port, z up, metres\n%d triangles",
+        s.length, s.beam, s.depth, s.draft, s.stem_angle_deg, s.entrance_angle_deg, s.cell,
+        m.size());
     write_obj(m, args.get("out"), header);
-    std::printf("wrote %s: %d triangles, %zu vertices, volume %.1f m^3\n", args.get("out").c_str(), m.size(),
-                m.vertices.size(), signed_volume(m));
+    std::printf("wrote %s: %d triangles, %zu vertices, volume %.1f m^3\n", args.get("out").c_str(),
+                m.size(), m.vertices.size(), signed_volume(m));
   } catch (const ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -40,7 +40,8 @@ void parse_size(const std::string& s, int* w, int* h) {
     b = std::strtol(s.c_str() + x + 1, &end, 10);
     ok = *end == '\0' && end != s.c_str() + x + 1;
   }
-  if (!ok) throw ArgError("icedem render: --size must be WIDTHxHEIGHT, e.g. 1280x720 (got '" + s + "')");
+  if (!ok)
+    throw ArgError("icedem render: --size must be WIDTHxHEIGHT, e.g. 1280x720 (got '" + s + "')");
   if (a < 1 || b < 1 || a > max || b > max)
     throw ArgError("icedem render: --size " + s + " is out of range: width and height must be 1.." +
                    std::to_string(max) + " (the largest OSMesa allows)");
@@ -98,7 +99,8 @@ int cmd_render(int argc, char** argv) {
   args.option("until", "T", "run.duration", "simulated time to stop at (s)");
   args.option("set", "KEY=VALUE", "", "override a scene key, e.g. --set ice.thickness=0.8", true);
   args.option("color", "FIELD", "damage", "particle colour: damage, broken, speed, height, stress");
-  args.option("bonds", "MODE", "damaged", "bond lines: damaged (softening and just broken), all, none");
+  args.option("bonds", "MODE", "damaged",
+              "bond lines: damaged (softening and just broken), all, none");
   args.flag("mp4", "also join the frames into DIR/render.mp4 with ffmpeg, if ffmpeg is on PATH");
   args.flag("msaa", "4x anti-aliasing (about twice the render time on llvmpipe)");
   args.flag("quiet", "no progress line");
@@ -117,16 +119,20 @@ int cmd_render(int argc, char** argv) {
     parse_size(args.get("size"), &w, &h);
     view_name = args.get("view");
     if (!render::is_view_name(view_name))
-      throw ArgError("icedem render: unknown view '" + view_name + "'; valid views: " +
-                     render::view_names_joined());
+      throw ArgError("icedem render: unknown view '" + view_name +
+                     "'; valid views: " + render::view_names_joined());
     if (!render::parse_field(args.get("color"), &opt.field))
       throw ArgError("icedem render: unknown --color '" + args.get("color") +
                      "'; valid: damage, broken, speed, height, stress");
     const std::string bonds = args.get("bonds");
-    if (bonds == "damaged") opt.bonds = render::BondMode::kDamaged;
-    else if (bonds == "all") opt.bonds = render::BondMode::kAll;
-    else if (bonds == "none") opt.bonds = render::BondMode::kNone;
-    else throw ArgError("icedem render: unknown --bonds '" + bonds + "'; valid: damaged, all, none");
+    if (bonds == "damaged")
+      opt.bonds = render::BondMode::kDamaged;
+    else if (bonds == "all")
+      opt.bonds = render::BondMode::kAll;
+    else if (bonds == "none")
+      opt.bonds = render::BondMode::kNone;
+    else
+      throw ArgError("icedem render: unknown --bonds '" + bonds + "'; valid: damaged, all, none");
     opt.msaa = args.has("msaa");
     setup = make_run_setup(args.get("SCENE"), args.all("set"));
     until = args.has("until") ? args.number("until") : setup->params.run.duration;
@@ -143,15 +149,17 @@ int cmd_render(int argc, char** argv) {
   std::string err;
   auto canvas = render::OffscreenCanvas::create(w, h, &err);
   if (!canvas) {
-    std::fprintf(stderr, "icedem render: cannot make an off-screen OpenGL context: %s\n", err.c_str());
+    std::fprintf(stderr, "icedem render: cannot make an off-screen OpenGL context: %s\n",
+                 err.c_str());
     return kExitFailed;
   }
   Simulation& sim = *setup->sim;
   const std::string scene_name = fs::path(args.get("SCENE")).stem().string();
   const int nframes = int(std::floor(until * fps + 1e-9)) + 1;
-  std::fprintf(stderr, "icedem render: %s: %d particles, %d bonds, dt = %.3g s; %d frames of %dx%d to %s\n",
-               scene_name.c_str(), sim.particles().size(), sim.bonds_total(), sim.dt(), nframes, w, h,
-               out.c_str());
+  std::fprintf(stderr,
+               "icedem render: %s: %d particles, %d bonds, dt = %.3g s; %d frames of %dx%d to %s\n",
+               scene_name.c_str(), sim.particles().size(), sim.bonds_total(), sim.dt(), nframes, w,
+               h, out.c_str());
 
   // Resistance averaged over short bins for the plot (steps are far too many to keep).
   const double bin = std::min(setup->params.run.output_interval, 1.0 / fps);
@@ -178,7 +186,8 @@ int cmd_render(int argc, char** argv) {
       const analysis::RunStages st = plan_stages(sim);
       if (st.contact) plot.markers.push_back({st.contact_time_s, "stem in ice", 0});
       if (!st.steady.empty) plot.markers.push_back({st.steady.t0_s, "steady", 0});
-      if (!st.leaving.empty && st.leaving.t0_s < until) plot.markers.push_back({st.leaving.t0_s, "leaving", 0});
+      if (!st.leaving.empty && st.leaving.t0_s < until)
+        plot.markers.push_back({st.leaving.t0_s, "leaving", 0});
     } catch (const std::exception&) {
     }
   }
@@ -193,7 +202,9 @@ int cmd_render(int argc, char** argv) {
   // Where the wall time goes: stepping the physics, drawing (GL work up to the read-back of
   // the pixels) and encoding and writing the PNG files.
   using Clock = std::chrono::steady_clock;
-  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   double physics_s = 0, drawing_s = 0, png_s = 0;
   std::vector<uint8_t> rgba;
   for (int f = 0; f < nframes; ++f) {
@@ -240,10 +251,11 @@ int cmd_render(int argc, char** argv) {
       return kExitFailed;
     }
     if (progress)
-      std::fprintf(stderr, "\r  frame %d / %d   t = %.2f s   %d bonds broken    ", f + 1, nframes, v.time,
-                   cap.bonds_broken);
+      std::fprintf(stderr, "\r  frame %d / %d   t = %.2f s   %d bonds broken    ", f + 1, nframes,
+                   v.time, cap.bonds_broken);
     if (bad) {
-      std::fprintf(stderr, "\nicedem render: the run diverged at t = %.4f s: %s; %d frame(s) written\n",
+      std::fprintf(stderr,
+                   "\nicedem render: the run diverged at t = %.4f s: %s; %d frame(s) written\n",
                    v.time, why.c_str(), f + 1);
       code = kExitDiverged;
       break;
@@ -251,11 +263,12 @@ int cmd_render(int argc, char** argv) {
   }
   if (progress) std::fprintf(stderr, "\n");
   if (code == kExitOk)
-    std::fprintf(stderr, "icedem render: %d frames in %s (%d of %d bonds broken)\n", nframes, out.c_str(),
-                 sim.bonds_broken(), sim.bonds_total());
+    std::fprintf(stderr, "icedem render: %d frames in %s (%d of %d bonds broken)\n", nframes,
+                 out.c_str(), sim.bonds_broken(), sim.bonds_total());
   const double total_s = std::max(physics_s + drawing_s + png_s, 1e-12);
   std::fprintf(stderr,
-               "icedem render: wall time %.2f s: physics %.2f s (%.0f%%), drawing %.2f s (%.0f%%, %.0f ms per frame), "
+               "icedem render: wall time %.2f s: physics %.2f s (%.0f%%), drawing %.2f s (%.0f%%, "
+               "%.0f ms per frame), "
                "PNG encoding and writing %.2f s (%.0f%%)\n",
                total_s, physics_s, 100 * physics_s / total_s, drawing_s, 100 * drawing_s / total_s,
                1e3 * drawing_s / std::max(nframes, 1), png_s, 100 * png_s / total_s);
@@ -263,17 +276,19 @@ int cmd_render(int argc, char** argv) {
   if (args.has("mp4")) {
     const std::string ffmpeg = find_on_path("ffmpeg");
     if (ffmpeg.empty()) {
-      std::fprintf(stderr, "icedem render: ffmpeg is not on PATH, so no MP4; the PNG frames are in %s\n",
+      std::fprintf(stderr,
+                   "icedem render: ffmpeg is not on PATH, so no MP4; the PNG frames are in %s\n",
                    out.c_str());
     } else {
       char rate[32];
       std::snprintf(rate, sizeof rate, "%g", fps);
-      const std::string cmd = shell_quote(ffmpeg) + " -y -loglevel error -framerate " + rate + " -i " +
-                              shell_quote((fs::path(out) / "frame_%05d.png").string()) +
+      const std::string cmd = shell_quote(ffmpeg) + " -y -loglevel error -framerate " + rate +
+                              " -i " + shell_quote((fs::path(out) / "frame_%05d.png").string()) +
                               " -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -pix_fmt yuv420p -c:v libx264 " +
                               shell_quote((fs::path(out) / "render.mp4").string());
       if (std::system(cmd.c_str()) != 0) {
-        std::fprintf(stderr, "icedem render: ffmpeg failed; the PNG frames are in %s\n", out.c_str());
+        std::fprintf(stderr, "icedem render: ffmpeg failed; the PNG frames are in %s\n",
+                     out.c_str());
         return code == kExitOk ? kExitFailed : code;
       }
       std::fprintf(stderr, "icedem render: video %s\n", (fs::path(out) / "render.mp4").c_str());

@@ -6,8 +6,9 @@
 namespace icedem::cli {
 
 int cmd_render(int, char**) {
-  std::fprintf(stderr,
-               "icedem was built without the front end (ICEDEM_FRONTEND=OFF); render is not available\n");
+  std::fprintf(
+      stderr,
+      "icedem was built without the front end (ICEDEM_FRONTEND=OFF); render is not available\n");
   return kExitFailed;
 }
 

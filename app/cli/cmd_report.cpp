@@ -34,7 +34,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) { return 0xFF000000u | (b << 16) | (g << 8) | r; }
+constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) {
+  return 0xFF000000u | (b << 16) | (g << 8) | r;
+}
 
 std::string read_text(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -48,12 +50,18 @@ std::string esc(const std::string& s) {
   std::string o;
   for (size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else if (c == ':' && s.compare(i, 3, "://") == 0) o += ":&#47;&#47;", i += 2;
-    else o += c;
+    if (c == '&')
+      o += "&amp;";
+    else if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '"')
+      o += "&quot;";
+    else if (c == ':' && s.compare(i, 3, "://") == 0)
+      o += ":&#47;&#47;", i += 2;
+    else
+      o += c;
   }
   return o;
 }
@@ -64,7 +72,8 @@ std::string base64(const std::string& in) {
   o.reserve((in.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned n = (unsigned(uint8_t(in[i])) << 16) | (unsigned(uint8_t(in[i + 1])) << 8) | uint8_t(in[i + 2]);
+    const unsigned n =
+        (unsigned(uint8_t(in[i])) << 16) | (unsigned(uint8_t(in[i + 1])) << 8) | uint8_t(in[i + 2]);
     o += t[(n >> 18) & 63], o += t[(n >> 12) & 63], o += t[(n >> 6) & 63], o += t[n & 63];
   }
   if (i + 1 == in.size()) {
@@ -78,7 +87,8 @@ std::string base64(const std::string& in) {
 }
 
 std::string img(const fs::path& png, const std::string& alt) {
-  return "<img src=\"data:image/png;base64," + base64(read_text(png)) + "\" alt=\"" + esc(alt) + "\">";
+  return "<img src=\"data:image/png;base64," + base64(read_text(png)) + "\" alt=\"" + esc(alt) +
+         "\">";
 }
 
 std::string csv_table(const Csv& c, size_t max_rows = 200) {
@@ -92,7 +102,8 @@ std::string csv_table(const Csv& c, size_t max_rows = 200) {
     o << "</tr>\n";
   }
   o << "</table></div>";
-  if (c.rows.size() > max_rows) o << "<p>(" << c.rows.size() - max_rows << " more rows in the CSV file)</p>";
+  if (c.rows.size() > max_rows)
+    o << "<p>(" << c.rows.size() - max_rows << " more rows in the CSV file)</p>";
   return o.str();
 }
 
@@ -108,18 +119,32 @@ std::string json_value(const json& v) {
     return s + "]";
   }
   std::string s;
-  for (auto it = v.begin(); it != v.end(); ++it) s += (s.empty() ? "" : "; ") + it.key() + ": " + json_value(it.value());
+  for (auto it = v.begin(); it != v.end(); ++it)
+    s += (s.empty() ? "" : "; ") + it.key() + ": " + json_value(it.value());
   return s;
 }
 
 // Units of the summary's keys, where they have one.
 std::string unit_of(const std::string& k) {
-  static const std::map<std::string, std::string> u = {
-      {"mean_resistance", "N"}, {"max_resistance", "N"}, {"std_resistance", "N"}, {"t_end", "s"},
-      {"steady_window", "s"}, {"stages", "s"}, {"particle_diameter", "m"}, {"requested_particle_diameter", "m"},
-      {"dt", "s"}, {"dt_limit", "s"}, {"dt_limit_bonds", "s"}, {"dt_limit_contacts", "s"}, {"wall_seconds", "s"},
-      {"breaking_length", "m"}, {"characteristic_length", "m"}, {"sheet_modulus", "Pa"},
-      {"port_normal_force_mean", "N"}, {"starboard_normal_force_mean", "N"}, {"mean_yaw_moment", "N m"}};
+  static const std::map<std::string, std::string> u = {{"mean_resistance", "N"},
+                                                       {"max_resistance", "N"},
+                                                       {"std_resistance", "N"},
+                                                       {"t_end", "s"},
+                                                       {"steady_window", "s"},
+                                                       {"stages", "s"},
+                                                       {"particle_diameter", "m"},
+                                                       {"requested_particle_diameter", "m"},
+                                                       {"dt", "s"},
+                                                       {"dt_limit", "s"},
+                                                       {"dt_limit_bonds", "s"},
+                                                       {"dt_limit_contacts", "s"},
+                                                       {"wall_seconds", "s"},
+                                                       {"breaking_length", "m"},
+                                                       {"characteristic_length", "m"},
+                                                       {"sheet_modulus", "Pa"},
+                                                       {"port_normal_force_mean", "N"},
+                                                       {"starboard_normal_force_mean", "N"},
+                                                       {"mean_yaw_moment", "N m"}};
   auto it = u.find(k);
   return it == u.end() ? "" : it->second;
 }
@@ -134,23 +159,24 @@ struct Page {
 };
 
 // Draws a chart to `png` and embeds it, or records why not.
-void chart_section(Page& pg, const Chart& ch, const fs::path& png, const std::string& what, int w, int h) {
+void chart_section(Page& pg, const Chart& ch, const fs::path& png, const std::string& what, int w,
+                   int h) {
   std::string err;
   if (!plots_available()) return pg.miss(what, plots_unavailable_reason());
   if (!write_chart_png(ch, png.string(), w, h, &err)) return pg.miss(what, err);
-  pg.body << "<figure>" << img(png, what) << "<figcaption>" << esc(what) << " (" << esc(png.filename().string())
-          << ")</figcaption></figure>\n";
+  pg.body << "<figure>" << img(png, what) << "<figcaption>" << esc(what) << " ("
+          << esc(png.filename().string()) << ")</figcaption></figure>\n";
   pg.present.push_back(what);
 }
 
 void embed_existing(Page& pg, const fs::path& png, const std::string& what) {
-  pg.body << "<figure>" << img(png, what) << "<figcaption>" << esc(what) << " (" << esc(png.filename().string())
-          << ")</figcaption></figure>\n";
+  pg.body << "<figure>" << img(png, what) << "<figcaption>" << esc(what) << " ("
+          << esc(png.filename().string()) << ")</figcaption></figure>\n";
   pg.present.push_back(what);
 }
 
-void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps, const std::string& view, int sw,
-                 int sh) {
+void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps,
+                 const std::string& view, int sw, int sh) {
   const fs::path sum_path = dir / "summary.json";
   const CaseSummary s = read_summary(sum_path.string());
   json j;
@@ -185,11 +211,13 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       if (ct < 0 || cr < 0 || r.size() <= size_t(std::max(ct, cr))) continue;
       res.x.push_back(as_number(r[size_t(ct)]));
       res.y.push_back(as_number(r[size_t(cr)]) / 1e3);
-      if (cy >= 0 && r.size() > size_t(cy)) lat.x.push_back(res.x.back()), lat.y.push_back(as_number(r[size_t(cy)]) / 1e3);
+      if (cy >= 0 && r.size() > size_t(cy))
+        lat.x.push_back(res.x.back()), lat.y.push_back(as_number(r[size_t(cy)]) / 1e3);
     }
     ch.curves.push_back(res);
     if (!lat.x.empty()) ch.curves.push_back(lat);
-    if (std::isfinite(s.mean_resistance) && std::isfinite(s.steady_t0) && s.steady_t1 > s.steady_t0) {
+    if (std::isfinite(s.mean_resistance) && std::isfinite(s.steady_t0) &&
+        s.steady_t1 > s.steady_t0) {
       Curve m;
       m.name = "steady mean " + fmt(s.mean_resistance / 1e3, 4) + " kN";
       m.color = rgb(214, 39, 40);
@@ -212,8 +240,11 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       mark(s.steady_t1, "steady to");
     }
     mark(s.leave_t0, "leaving");
-    if (res.x.empty()) pg.miss("force time series", "forces.csv has no rows");
-    else chart_section(pg, ch, dir / "report-forces.png", "force time series with the stages marked", 1200, 560);
+    if (res.x.empty())
+      pg.miss("force time series", "forces.csv has no rows");
+    else
+      chart_section(pg, ch, dir / "report-forces.png", "force time series with the stages marked",
+                    1200, 560);
     if (!s.present) pg.body << "<p>No summary.json: the stages are not marked.</p>\n";
   }
 
@@ -228,15 +259,19 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       if (it.key() == "step_parts") continue;
       std::string v = json_value(it.value());
       const std::string u = unit_of(it.key());
-      if (u == "N" && it.value().is_number()) v += " N (" + fmt(it.value().get<double>() / 1e3, 4) + " kN)";
-      else if (!u.empty() && !it.value().is_null()) v += " " + u;
+      if (u == "N" && it.value().is_number())
+        v += " N (" + fmt(it.value().get<double>() / 1e3, 4) + " kN)";
+      else if (!u.empty() && !it.value().is_null())
+        v += " " + u;
       pg.body << "<tr><th>" << esc(it.key()) << "</th><td>" << esc(v) << "</td></tr>\n";
     }
     pg.body << "</table>\n";
     if (j.contains("step_parts") && j["step_parts"].is_object()) {
       double total = 0;
       for (auto& [k, v] : j["step_parts"].items()) total += v.value("seconds", 0.0);
-      pg.body << "<h3>Where the time went</h3><table><tr><th>part</th><th>seconds</th><th>share</th><th>calls</th></tr>\n";
+      pg.body
+          << "<h3>Where the time "
+             "went</h3><table><tr><th>part</th><th>seconds</th><th>share</th><th>calls</th></tr>\n";
       for (auto& [k, v] : j["step_parts"].items()) {
         const double sec = v.value("seconds", 0.0);
         pg.body << "<tr><td>" << esc(k) << "</td><td>" << fmt(sec, 4) << "</td><td>"
@@ -252,13 +287,15 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
   if (snaps.empty()) {
     pg.body << "<p>None asked for (--snapshots none).</p>\n";
   } else if (!fs::exists(dir / "scene.toml")) {
-    for (double t : snaps) pg.miss("snapshot at t = " + fmt(t, 4) + " s", "no scene.toml in the folder to re-run");
+    for (double t : snaps)
+      pg.miss("snapshot at t = " + fmt(t, 4) + " s", "no scene.toml in the folder to re-run");
   } else {
     std::vector<double> times;
     std::vector<std::string> paths;
     for (double t : snaps) {
       if (std::isfinite(s.t_end) && t > s.t_end + 1e-9) {
-        pg.miss("snapshot at t = " + fmt(t, 4) + " s", "past the end of the run (t_end = " + fmt(s.t_end, 4) + " s)");
+        pg.miss("snapshot at t = " + fmt(t, 4) + " s",
+                "past the end of the run (t_end = " + fmt(s.t_end, 4) + " s)");
         continue;
       }
       times.push_back(t);
@@ -271,14 +308,17 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
                    (dir / "scene.toml").c_str(), fmt(times.back(), 4).c_str(), times.size());
       const auto t0 = std::chrono::steady_clock::now();
       render_snapshots((dir / "scene.toml").string(), times, paths, sw, sh, view, &ok, &err);
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       bool any = false;
       for (size_t i = 0; i < times.size(); ++i) {
         const std::string what = "snapshot at t = " + fmt(times[i], 4) + " s";
         if (ok[i]) {
           if (!any)
-            pg.body << "<p>Re-rendered off-screen by re-running scene.toml from t = 0 (view '" << esc(view) << "', "
-                    << fmt(secs, 3) << " s). The re-run follows the recorded run up to thread scheduling order.</p>\n";
+            pg.body
+                << "<p>Re-rendered off-screen by re-running scene.toml from t = 0 (view '"
+                << esc(view) << "', " << fmt(secs, 3)
+                << " s). The re-run follows the recorded run up to thread scheduling order.</p>\n";
           any = true;
           embed_existing(pg, paths[i], what);
         } else {
@@ -293,12 +333,15 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
   pg.body << "<h2>Hull load map</h2>\n";
   Csv hl;
   if (!read_csv(dir / "hull_loads.csv", &hl)) {
-    pg.miss("hull load map", "no hull_loads.csv in the folder (a run without a hull, or one that did not finish)");
+    pg.miss("hull load map",
+            "no hull_loads.csv in the folder (a run without a hull, or one that did not finish)");
   } else {
-    const int cx = hl.col("cx"), cy = hl.col("cy"), cz = hl.col("cz"), ca = hl.col("area"), cm = hl.col("mean_pressure"),
-              cp = hl.col("peak_pressure");
+    const int cx = hl.col("cx"), cy = hl.col("cy"), cz = hl.col("cz"), ca = hl.col("area"),
+              cm = hl.col("mean_pressure"), cp = hl.col("peak_pressure");
     if (cx < 0 || cy < 0 || cz < 0 || ca < 0 || cm < 0 || cp < 0) {
-      pg.miss("hull load map", "hull_loads.csv lacks some of the columns cx, cy, cz, area, mean_pressure, peak_pressure");
+      pg.miss("hull load map",
+              "hull_loads.csv lacks some of the columns cx, cy, cz, area, mean_pressure, "
+              "peak_pressure");
     } else {
       struct Tri {
         double x, y, z, area, mean, peak;
@@ -308,7 +351,8 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       for (const auto& r : hl.rows) {
         if (r.size() <= size_t(std::max({cx, cy, cz, ca, cm, cp}))) continue;
         all.push_back({as_number(r[size_t(cx)]), as_number(r[size_t(cy)]), as_number(r[size_t(cz)]),
-                       as_number(r[size_t(ca)]), as_number(r[size_t(cm)]), as_number(r[size_t(cp)]), r[0]});
+                       as_number(r[size_t(ca)]), as_number(r[size_t(cm)]), as_number(r[size_t(cp)]),
+                       r[0]});
       }
       // The picture.
       if (fs::exists(dir / "hull_loads.png")) {
@@ -320,8 +364,9 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         for (size_t k = 0; k < all.size(); ++k) mean[k] = all[k].mean;
         const fs::path png = dir / "report-hull-map.png";
         std::string err;
-        if (render_hull_load_map((dir / "scene.toml").string(), mean, "mean ice pressure over the steady stage",
-                                 png.string(), 1400, 560, &err))
+        if (render_hull_load_map((dir / "scene.toml").string(), mean,
+                                 "mean ice pressure over the steady stage", png.string(), 1400, 560,
+                                 &err))
           embed_existing(pg, png, "hull coloured by the mean ice pressure over the steady stage");
         else
           pg.miss("hull load picture", err);
@@ -333,14 +378,17 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         sp = load_scene((dir / "scene.toml").string());
         have_scene = true;
       } catch (const std::exception& e) {
-        pg.miss("load along the water line", std::string("cannot read scene.toml for the draft: ") + e.what());
+        pg.miss("load along the water line",
+                std::string("cannot read scene.toml for the draft: ") + e.what());
       }
       if (have_scene) {
         const double draft = sp.ship.draft, h_ice = sp.ice.thickness;
         std::vector<analysis::HullTriangleLoad> loads;
         double x_fore = 1.0;
-        for (const Tri& t : all) loads.push_back({t.x, t.y, t.z, t.area, t.mean}), x_fore = std::max(x_fore, t.x);
-        const double bin = std::max(0.5, std::round(x_fore / 40.0 * 2) / 2);  // m, about 40 bins to midships
+        for (const Tri& t : all)
+          loads.push_back({t.x, t.y, t.z, t.area, t.mean}), x_fore = std::max(x_fore, t.x);
+        const double bin =
+            std::max(0.5, std::round(x_fore / 40.0 * 2) / 2);  // m, about 40 bins to midships
         const analysis::WaterlineLoad wl = analysis::waterline_load(loads, draft, h_ice, bin);
         Chart ch;
         ch.title = "Mean ice load along the water line, stem to midships (steady stage)";
@@ -357,13 +405,16 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         for (size_t b = 0; b < wl.aft.size(); ++b)
           cpo.y.push_back(wl.port[b] / 1e3), cst.y.push_back(wl.starboard[b] / 1e3);
         if (wl.aft.empty()) {
-          pg.miss("load along the water line", "no triangle crosses the water line band of the hull");
+          pg.miss("load along the water line",
+                  "no triangle crosses the water line band of the hull");
         } else {
           ch.curves = {cpo, cst};
-          chart_section(pg, ch, dir / "report-waterline-load.png", "mean ice load along the water line", 1200, 480);
-          pg.body << "<p>Triangles with centroids from 2 h below to h above the water line (z = " << fmt(draft, 4)
-                  << " m over the keel, h = " << fmt(h_ice, 3) << " m), their mean pressure times area summed in "
-                  << fmt(wl.bin, 3) << " m bins from the stem (x = " << fmt(wl.stem_x, 4)
+          chart_section(pg, ch, dir / "report-waterline-load.png",
+                        "mean ice load along the water line", 1200, 480);
+          pg.body << "<p>Triangles with centroids from 2 h below to h above the water line (z = "
+                  << fmt(draft, 4) << " m over the keel, h = " << fmt(h_ice, 3)
+                  << " m), their mean pressure times area summed in " << fmt(wl.bin, 3)
+                  << " m bins from the stem (x = " << fmt(wl.stem_x, 4)
                   << " m) to midships (x = 0), over the bin length.</p>\n";
         }
       }
@@ -373,7 +424,9 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         if (t.peak > 0 || t.mean > 0) tris.push_back(t);
       std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.x < b.x; });
       Chart ch;
-      ch.title = "Ice pressure on the hull triangles over the steady stage, against position along the hull";
+      ch.title =
+          "Ice pressure on the hull triangles over the steady stage, against position along the "
+          "hull";
       ch.x_label = "triangle centroid x, ship frame (m; bow to the right)";
       ch.y_label = "pressure (kPa)";
       ch.y_include_zero = true;
@@ -392,14 +445,18 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
         pg.miss("hull load profile", "no triangle carried ice pressure over the steady stage");
       } else {
         ch.curves = {peak, mean};
-        chart_section(pg, ch, dir / "report-hull-loads.png", "hull load profile from hull_loads.csv", 1200, 520);
-        std::sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.peak > b.peak; });
-        pg.body << "<p>" << tris.size() << " triangles carried ice pressure. The ten with the highest peak:</p>"
-                << "<table><tr><th>triangle</th><th>x (m)</th><th>z (m)</th><th>mean (kPa)</th><th>peak (kPa)</th></tr>\n";
+        chart_section(pg, ch, dir / "report-hull-loads.png",
+                      "hull load profile from hull_loads.csv", 1200, 520);
+        std::sort(tris.begin(), tris.end(),
+                  [](const Tri& a, const Tri& b) { return a.peak > b.peak; });
+        pg.body << "<p>" << tris.size()
+                << " triangles carried ice pressure. The ten with the highest peak:</p>"
+                << "<table><tr><th>triangle</th><th>x (m)</th><th>z (m)</th><th>mean "
+                   "(kPa)</th><th>peak (kPa)</th></tr>\n";
         for (size_t i = 0; i < tris.size() && i < 10; ++i)
-          pg.body << "<tr><td>" << esc(tris[i].id) << "</td><td>" << fmt(tris[i].x, 4) << "</td><td>"
-                  << fmt(tris[i].z, 4) << "</td><td>" << fmt(tris[i].mean / 1e3, 4) << "</td><td>"
-                  << fmt(tris[i].peak / 1e3, 4) << "</td></tr>\n";
+          pg.body << "<tr><td>" << esc(tris[i].id) << "</td><td>" << fmt(tris[i].x, 4)
+                  << "</td><td>" << fmt(tris[i].z, 4) << "</td><td>" << fmt(tris[i].mean / 1e3, 4)
+                  << "</td><td>" << fmt(tris[i].peak / 1e3, 4) << "</td></tr>\n";
         pg.body << "</table>\n";
       }
     }
@@ -408,8 +465,9 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
   // Floe sizes.
   pg.body << "<h2>Floe sizes</h2>\n";
   if (std::isfinite(s.breaking_length))
-    pg.body << "<p>Typical breaking length (median size of the broken-off pieces, summary.json): <b>"
-            << fmt(s.breaking_length, 4) << " m</b>.</p>\n";
+    pg.body
+        << "<p>Typical breaking length (median size of the broken-off pieces, summary.json): <b>"
+        << fmt(s.breaking_length, 4) << " m</b>.</p>\n";
   if (fs::exists(dir / "floes.png")) {
     embed_existing(pg, dir / "floes.png", "floe sizes");
   } else {
@@ -440,16 +498,19 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
           }
           sizes.push_back(pieces[i].first);
         }
-        pg.body << "<p>floes.csv: " << pieces.size() << " pieces; the largest (the sheet held by the boundary, "
+        pg.body << "<p>floes.csv: " << pieces.size()
+                << " pieces; the largest (the sheet held by the boundary, "
                 << fmt(pieces.empty() ? kNaN : pieces[largest].first, 4) << " m) and " << debris
                 << " single particles are left out of the histogram.</p>\n";
         if (sizes.size() < 2) {
-          pg.miss("floe size histogram", "fewer than two broken-off pieces of two or more particles");
+          pg.miss("floe size histogram",
+                  "fewer than two broken-off pieces of two or more particles");
         } else {
           const double hi = *std::max_element(sizes.begin(), sizes.end());
           const double lo = *std::min_element(sizes.begin(), sizes.end());
           const size_t bins = std::clamp<size_t>(sizes.size() / 3, 5, 30);
-          const auto edges = analysis::uniform_edges(std::max(0.0, lo * 0.95), hi * 1.05 + 1e-9, bins);
+          const auto edges =
+              analysis::uniform_edges(std::max(0.0, lo * 0.95), hi * 1.05 + 1e-9, bins);
           const auto hist = analysis::histogram(sizes, edges);
           Chart ch;
           ch.title = "Sizes of the broken-off pieces (sqrt of the volume-equivalent area)";
@@ -465,8 +526,10 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
             c.x.push_back(edges[b + 1]), c.y.push_back(double(hist.counts[b]));
           }
           ch.curves.push_back(c);
-          if (std::isfinite(s.breaking_length)) ch.markers.push_back({s.breaking_length, "breaking length"});
-          chart_section(pg, ch, dir / "report-floes.png", "floe size histogram from floes.csv", 1000, 480);
+          if (std::isfinite(s.breaking_length))
+            ch.markers.push_back({s.breaking_length, "breaking length"});
+          chart_section(pg, ch, dir / "report-floes.png", "floe size histogram from floes.csv",
+                        1000, 480);
         }
       }
     }
@@ -488,17 +551,20 @@ std::vector<double> parse_times(const std::string& s) {
 }  // namespace
 
 int cmd_report(int argc, char** argv) {
-  Args args("icedem report", "icedem report DIR [--snapshots T1,T2,...] [--view NAME] [--out FILE]",
-            "Writes one self-contained HTML page (images embedded, no network) for a run folder\n"
-            "(`icedem run --out DIR`), a sweep folder (sweep.csv) or a study folder (study.csv): the\n"
-            "force time series with its stages, the summary table, fracture snapshots re-rendered at\n"
-            "the given times by re-running DIR/scene.toml, the hull load map and floe sizes; for a\n"
-            "sweep, its table and resistance against the varied key with the reference curves. Parts\n"
-            "that cannot be made are listed as missing. Helper PNGs (report-*.png) are left in DIR.\n"
-            "Exit codes: 0 written, 1 failed, 2 bad input.");
+  Args args(
+      "icedem report", "icedem report DIR [--snapshots T1,T2,...] [--view NAME] [--out FILE]",
+      "Writes one self-contained HTML page (images embedded, no network) for a run folder\n"
+      "(`icedem run --out DIR`), a sweep folder (sweep.csv) or a study folder (study.csv): the\n"
+      "force time series with its stages, the summary table, fracture snapshots re-rendered at\n"
+      "the given times by re-running DIR/scene.toml, the hull load map and floe sizes; for a\n"
+      "sweep, its table and resistance against the varied key with the reference curves. Parts\n"
+      "that cannot be made are listed as missing. Helper PNGs (report-*.png) are left in DIR.\n"
+      "Exit codes: 0 written, 1 failed, 2 bad input.");
   args.positional("DIR", "a run, sweep or study output folder");
-  args.option("snapshots", "T1,T2,...", "1.25,2.51", "times (s) of the fracture snapshots (seed Fig. 5), or none");
-  args.option("view", "NAME", "overview", "camera of the snapshots: overview, bow, top, side, under");
+  args.option("snapshots", "T1,T2,...", "1.25,2.51",
+              "times (s) of the fracture snapshots (seed Fig. 5), or none");
+  args.option("view", "NAME", "overview",
+              "camera of the snapshots: overview, bow, top, side, under");
   args.option("snapshot-size", "WxH", "960x540", "size of each snapshot in pixels");
   args.option("out", "FILE", "DIR/report.html", "the HTML file");
   args.option("threads", "N", "all cores", "OpenMP threads of the snapshot re-run");
@@ -508,11 +574,12 @@ int cmd_report(int argc, char** argv) {
   try {
     if (!args.parse(argc, argv)) return kExitOk;
     dir = args.get("DIR");
-    if (!fs::is_directory(dir)) throw ArgError("icedem report: " + dir.string() + " is not a folder");
+    if (!fs::is_directory(dir))
+      throw ArgError("icedem report: " + dir.string() + " is not a folder");
     snaps = parse_times(args.get("snapshots"));
     char x = 0, extra = 0;
-    if (std::sscanf(args.get("snapshot-size").c_str(), "%d%c%d%c", &sw, &x, &sh, &extra) != 3 || x != 'x' || sw < 64 ||
-        sh < 64 || sw > 8192 || sh > 8192)
+    if (std::sscanf(args.get("snapshot-size").c_str(), "%d%c%d%c", &sw, &x, &sh, &extra) != 3 ||
+        x != 'x' || sw < 64 || sh < 64 || sw > 8192 || sh > 8192)
       throw ArgError("icedem report: --snapshot-size must be WIDTHxHEIGHT, each 64..8192");
     out = args.has("out") ? fs::path(args.get("out")) : dir / "report.html";
     if (args.has("threads")) {
@@ -529,7 +596,8 @@ int cmd_report(int argc, char** argv) {
   const bool is_study = fs::exists(dir / "study.csv");
   if (!is_run && !is_sweep && !is_study) {
     std::fprintf(stderr,
-                 "icedem report: %s holds no summary.json, forces.csv, sweep.csv or study.csv: not a run, sweep or "
+                 "icedem report: %s holds no summary.json, forces.csv, sweep.csv or study.csv: not "
+                 "a run, sweep or "
                  "study folder\n",
                  dir.c_str());
     return kExitBadInput;
@@ -540,29 +608,39 @@ int cmd_report(int argc, char** argv) {
 
   if (is_sweep) {
     pg.body << "<h2>Sweep</h2>\n";
-    if (fs::exists(dir / "sweep.png")) embed_existing(pg, dir / "sweep.png", "resistance against the varied key with the reference curves");
-    else pg.miss("resistance against the varied key (sweep.png)",
-                 plots_available() ? "sweep.png is not in the folder" : plots_unavailable_reason());
+    if (fs::exists(dir / "sweep.png"))
+      embed_existing(pg, dir / "sweep.png",
+                     "resistance against the varied key with the reference curves");
+    else
+      pg.miss("resistance against the varied key (sweep.png)",
+              plots_available() ? "sweep.png is not in the folder" : plots_unavailable_reason());
     Csv c;
     read_csv(dir / "sweep.csv", &c);
     pg.body << "<h3>sweep.csv</h3>\n" << csv_table(c);
     pg.present.push_back("sweep table");
-    if (fs::exists(dir / "README.md")) pg.body << "<h3>Notes (README.md)</h3><pre>" << esc(read_text(dir / "README.md")) << "</pre>\n";
+    if (fs::exists(dir / "README.md"))
+      pg.body << "<h3>Notes (README.md)</h3><pre>" << esc(read_text(dir / "README.md"))
+              << "</pre>\n";
     const int cd = c.col("dir");
     std::string links;
     for (const auto& r : c.rows)
       if (cd >= 0 && r.size() > size_t(cd) && fs::exists(dir / r[size_t(cd)] / "report.html"))
-        links += "<li><a href=\"" + esc(r[size_t(cd)]) + "/report.html\">" + esc(r[size_t(cd)]) + "</a></li>";
+        links += "<li><a href=\"" + esc(r[size_t(cd)]) + "/report.html\">" + esc(r[size_t(cd)]) +
+                 "</a></li>";
     if (!links.empty()) pg.body << "<p>Case reports:</p><ul>" << links << "</ul>\n";
   }
 
   if (is_study) {
     pg.body << "<h2>Convergence study</h2>\n";
-    if (fs::exists(dir / "study.png")) embed_existing(pg, dir / "study.png", "error against wall-clock seconds");
-    else pg.miss("error against wall-clock seconds (study.png)",
-                 plots_available() ? "study.png is not in the folder" : plots_unavailable_reason());
-    if (fs::exists(dir / "study.md")) pg.body << "<pre>" << esc(read_text(dir / "study.md")) << "</pre>\n";
-    else pg.miss("study verdict", "study.md is not in the folder");
+    if (fs::exists(dir / "study.png"))
+      embed_existing(pg, dir / "study.png", "error against wall-clock seconds");
+    else
+      pg.miss("error against wall-clock seconds (study.png)",
+              plots_available() ? "study.png is not in the folder" : plots_unavailable_reason());
+    if (fs::exists(dir / "study.md"))
+      pg.body << "<pre>" << esc(read_text(dir / "study.md")) << "</pre>\n";
+    else
+      pg.miss("study verdict", "study.md is not in the folder");
     Csv c;
     read_csv(dir / "study.csv", &c);
     pg.body << "<h3>study.csv</h3>\n" << csv_table(c);
@@ -574,21 +652,27 @@ int cmd_report(int argc, char** argv) {
   char when[64];
   std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>IceDEM report: "
-       << esc(fs::absolute(dir).filename().string()) << "</title>\n<style>\n"
-       << "body{font-family:sans-serif;max-width:1240px;margin:1em auto;padding:0 1em;color:#222}\n"
-          "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;margin-top:1.6em}\n"
-          "img{max-width:100%;border:1px solid #ddd}figure{margin:1em 0}figcaption{color:#555;font-size:.9em}\n"
-          "table{border-collapse:collapse;font-size:.85em}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}\n"
-          "th{background:#f3f3f3}.kv th{width:16em}.scroll{overflow-x:auto}\n"
-          ".missing{color:#a33}pre{background:#f7f7f7;padding:.6em;overflow-x:auto;font-size:.85em}\n"
-       << "</style></head><body>\n";
+  html
+      << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>IceDEM report: "
+      << esc(fs::absolute(dir).filename().string()) << "</title>\n<style>\n"
+      << "body{font-family:sans-serif;max-width:1240px;margin:1em auto;padding:0 1em;color:#222}\n"
+         "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;margin-top:1.6em}\n"
+         "img{max-width:100%;border:1px solid #ddd}figure{margin:1em "
+         "0}figcaption{color:#555;font-size:.9em}\n"
+         "table{border-collapse:collapse;font-size:.85em}td,th{border:1px solid #ccc;padding:2px "
+         "6px;text-align:left}\n"
+         "th{background:#f3f3f3}.kv th{width:16em}.scroll{overflow-x:auto}\n"
+         ".missing{color:#a33}pre{background:#f7f7f7;padding:.6em;overflow-x:auto;font-size:.85em}"
+         "\n"
+      << "</style></head><body>\n";
   html << "<h1>IceDEM report: " << esc(fs::absolute(dir).lexically_normal().string()) << "</h1>\n";
   std::string kind;
-  for (const auto& [on, name] : {std::pair{is_run, "run"}, std::pair{is_sweep, "sweep"}, std::pair{is_study, "study"}})
+  for (const auto& [on, name] :
+       {std::pair{is_run, "run"}, std::pair{is_sweep, "sweep"}, std::pair{is_study, "study"}})
     if (on) kind += (kind.empty() ? "" : " + ") + std::string(name);
-  html << "<p>Written by <code>icedem report</code> on " << when << ". Folder kind: " << kind << ".</p>\n";
-  html << "<h2>Contents</h2>\n<p>Present: " << (pg.present.empty() ? "nothing" : "") ;
+  html << "<p>Written by <code>icedem report</code> on " << when << ". Folder kind: " << kind
+       << ".</p>\n";
+  html << "<h2>Contents</h2>\n<p>Present: " << (pg.present.empty() ? "nothing" : "");
   for (size_t i = 0; i < pg.present.size(); ++i) html << (i ? "; " : "") << esc(pg.present[i]);
   html << ".</p>\n";
   if (pg.missing.empty()) {
@@ -605,7 +689,8 @@ int cmd_report(int argc, char** argv) {
     std::fprintf(stderr, "icedem report: %s\n", e.what());
     return kExitFailed;
   }
-  std::printf("icedem report: %s (%zu part(s), %zu missing)\n", out.c_str(), pg.present.size(), pg.missing.size());
+  std::printf("icedem report: %s (%zu part(s), %zu missing)\n", out.c_str(), pg.present.size(),
+              pg.missing.size());
   for (const auto& m : pg.missing) std::printf("  missing: %s\n", m.c_str());
   return kExitOk;
 }

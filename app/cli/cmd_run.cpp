@@ -22,25 +22,31 @@ namespace {
 namespace fs = std::filesystem;
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 std::string format_duration(double s) {
   char buf[32];
-  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
 
 // What the driver itself keeps between output rows; part of a checkpoint.
 struct DriverState {
-  ForceRow acc;             // sums over the current output interval
+  ForceRow acc;  // sums over the current output interval
   long long acc_steps = 0;
-  double wall_before = 0;   // s of wall time spent before the last resume
+  double wall_before = 0;  // s of wall time spent before the last resume
 };
 
 // Writes DIR/checkpoint.bin and books its cost in the recorder (summary.json "checkpoints").
-void save_checkpoint(const std::string& out, const Simulation& sim, RunRecorder& rec, const DriverState& d) {
+void save_checkpoint(const std::string& out, const Simulation& sim, RunRecorder& rec,
+                     const DriverState& d) {
   const auto start = std::chrono::steady_clock::now();
   ByteWriter w;
   w.str(to_toml(sim.params()));
@@ -48,21 +54,26 @@ void save_checkpoint(const std::string& out, const Simulation& sim, RunRecorder&
   rec.save(w);
   w.pod(d.acc), w.pod(d.acc_steps), w.pod(d.wall_before);
   write_checkpoint_file((fs::path(out) / "checkpoint.bin").string(), w.bytes());
-  rec.book_checkpoint(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                      static_cast<double>(w.bytes().size()));
+  rec.book_checkpoint(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+      static_cast<double>(w.bytes().size()));
 }
 
 // A write failed mid-run (a full disk, a folder gone): say what failed, where the run
 // stopped, and what is intact. Files under their final names are never half-written.
-int stopped_by_write_failure(const char* what, const std::string& out, double t, double checkpoint_t) {
+int stopped_by_write_failure(const char* what, const std::string& out, double t,
+                             double checkpoint_t) {
   std::fprintf(stderr, "\nicedem run: %s; the run stopped at t = %.4f s\n", what, t);
   if (checkpoint_t >= 0)
-    std::fprintf(stderr,
-                 "icedem run: %s/checkpoint.bin (t = %.4f s) and the results written before are intact; "
-                 "free space and continue with: icedem run --resume %s\n",
-                 out.c_str(), checkpoint_t, out.c_str());
+    std::fprintf(
+        stderr,
+        "icedem run: %s/checkpoint.bin (t = %.4f s) and the results written before are intact; "
+        "free space and continue with: icedem run --resume %s\n",
+        out.c_str(), checkpoint_t, out.c_str());
   else
-    std::fprintf(stderr, "icedem run: no checkpoint was written before it stopped (run.checkpoint_wall_interval, run.checkpoint_interval)\n");
+    std::fprintf(stderr,
+                 "icedem run: no checkpoint was written before it stopped "
+                 "(run.checkpoint_wall_interval, run.checkpoint_interval)\n");
   return kExitFailed;
 }
 
@@ -72,46 +83,56 @@ void print_material(const Params& p, const MaterialDerivation& m) {
   std::string derived;
   char buf[96];
   for (const auto& k : p.derived) {
-    const double v = k == "bond.modulus" ? p.bond.modulus
-                     : k == "bond.strength" ? p.bond.strength
+    const double v = k == "bond.modulus"          ? p.bond.modulus
+                     : k == "bond.strength"       ? p.bond.strength
                      : k == "bond.shear_strength" ? p.bond.shear_strength
-                     : k == "contact.kn" ? p.contact.kn
-                                         : p.wall.kn;
+                     : k == "contact.kn"          ? p.contact.kn
+                                                  : p.wall.kn;
     std::snprintf(buf, sizeof buf, "%s%s = %.4g", derived.empty() ? "" : ", ", k.c_str(), v);
     derived += buf;
   }
-  std::fprintf(stderr, "icedem run: the ice by its measured properties, calibrated on the scene's %s packing%s: %s\n",
+  std::fprintf(stderr,
+               "icedem run: the ice by its measured properties, calibrated on the scene's %s "
+               "packing%s: %s\n",
                p.ice.packing.c_str(), m.cached ? " (cached)" : "", derived.c_str());
   std::fprintf(stderr,
-               "icedem run:   the laboratory measures sigma_f %.4g Pa, E %.4g Pa%s (%d realisation%s, %zu round%s)\n",
+               "icedem run:   the laboratory measures sigma_f %.4g Pa, E %.4g Pa%s (%d "
+               "realisation%s, %zu round%s)\n",
                r.flexural_strength, r.youngs_modulus,
                m.calibration.targets.compressive_strength > 0
                    ? (", sigma_c " + std::to_string(r.compressive_strength) + " Pa").c_str()
                    : "",
-               m.calibration.realisations, m.calibration.realisations == 1 ? "" : "s", m.calibration.rounds.size(),
-               m.calibration.rounds.size() == 1 ? "" : "s");
+               m.calibration.realisations, m.calibration.realisations == 1 ? "" : "s",
+               m.calibration.rounds.size(), m.calibration.rounds.size() == 1 ? "" : "s");
 }
 
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  Args args("icedem run", "icedem run SCENE [--out DIR] [--set KEY=VALUE]... [--threads N] | icedem run --resume DIR",
-            "Simulates SCENE headless. Writes forces.csv, breaks.csv, energy.csv, hull_loads.csv,\n"
-            "floes.csv, summary.json and scene.toml into DIR. It writes DIR/checkpoint.bin every\n"
-            "run.checkpoint_wall_interval of wall clock (default 5 min) and run.checkpoint_interval of\n"
-            "simulated time, on SIGINT or SIGTERM and at --until; --resume DIR continues from it, also\n"
-            "after a hard kill. The run watches its energy budget and warns when the balance jumps.\n"
-            "Exit codes: 0 complete, 1 failed, interrupted or stopped, 2 bad input, 3 diverged or, with\n"
-            "--strict-energy, an energy event (what was written so far is kept).");
+  Args args(
+      "icedem run",
+      "icedem run SCENE [--out DIR] [--set KEY=VALUE]... [--threads N] | icedem run --resume DIR",
+      "Simulates SCENE headless. Writes forces.csv, breaks.csv, energy.csv, hull_loads.csv,\n"
+      "floes.csv, summary.json and scene.toml into DIR. It writes DIR/checkpoint.bin every\n"
+      "run.checkpoint_wall_interval of wall clock (default 5 min) and run.checkpoint_interval of\n"
+      "simulated time, on SIGINT or SIGTERM and at --until; --resume DIR continues from it, also\n"
+      "after a hard kill. The run watches its energy budget and warns when the balance jumps.\n"
+      "Exit codes: 0 complete, 1 failed, interrupted or stopped, 2 bad input, 3 diverged or, with\n"
+      "--strict-energy, an energy event (what was written so far is kept).");
   args.positional("SCENE", "scene file (TOML); `icedem scene keys` lists every key", true);
   args.option("out", "DIR", "out/<scene name>", "output folder");
   args.option("set", "KEY=VALUE", "", "override a scene key, e.g. --set ice.thickness=0.8", true);
   args.option("threads", "N", "all cores", "OpenMP threads");
-  args.option("resume", "DIR", "", "continue the run whose checkpoint is DIR/checkpoint.bin (--set may change run.duration)");
-  args.option("until", "T", "run.duration", "stop at simulated time T (s), write a checkpoint, exit 1");
-  args.option("vtk-every", "T", "", "also write ParaView files (DIR/vtk/*.vtp, *.pvd) every T s of simulated time");
+  args.option(
+      "resume", "DIR", "",
+      "continue the run whose checkpoint is DIR/checkpoint.bin (--set may change run.duration)");
+  args.option("until", "T", "run.duration",
+              "stop at simulated time T (s), write a checkpoint, exit 1");
+  args.option("vtk-every", "T", "",
+              "also write ParaView files (DIR/vtk/*.vtp, *.pvd) every T s of simulated time");
   args.flag("quiet", "no progress line even on a terminal");
-  args.flag("strict-energy", "stop with exit code 3 at the first energy-watch event (summary.json energy_watch)");
+  args.flag("strict-energy",
+            "stop with exit code 3 at the first energy-watch event (summary.json energy_watch)");
   std::unique_ptr<RunSetup> setup;
   std::vector<uint8_t> ckpt;
   std::string scene, out;
@@ -133,10 +154,13 @@ int cmd_run(int argc, char** argv) {
       scene = (fs::path(out) / "scene.toml").string();
       for (const auto& s : args.all("set"))
         if (s.rfind("run.duration=", 0) != 0)
-          throw ArgError("icedem run --resume: only --set run.duration=... may change on resume, not '" + s + "'");
+          throw ArgError(
+              "icedem run --resume: only --set run.duration=... may change on resume, not '" + s +
+              "'");
       ckpt = read_checkpoint_file((fs::path(out) / "checkpoint.bin").string());
     } else {
-      if (args.get("SCENE").empty()) throw ArgError("icedem run: missing argument SCENE (or --resume DIR)");
+      if (args.get("SCENE").empty())
+        throw ArgError("icedem run: missing argument SCENE (or --resume DIR)");
       scene = args.get("SCENE");
       out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string();
     }
@@ -170,7 +194,8 @@ int cmd_run(int argc, char** argv) {
       drv.acc = r.pod<ForceRow>();
       drv.acc_steps = r.pod<long long>();
       drv.wall_before = r.pod<double>();
-      if (!r.done()) throw CheckpointError(out + "/checkpoint.bin: unexpected data at the end (damaged)");
+      if (!r.done())
+        throw CheckpointError(out + "/checkpoint.bin: unexpected data at the end (damaged)");
       std::fprintf(stderr, "icedem run: resuming %s at t = %.4f s\n", out.c_str(), sim.time());
     }
     write_file_atomic((fs::path(out) / "scene.toml").string(), to_toml(p));
@@ -198,11 +223,15 @@ int cmd_run(int argc, char** argv) {
   const int threads = omp_get_max_threads();
   if (setup->material.derived) print_material(p, setup->material);
   if (sim.removed_at_start() > 0)
-    std::fprintf(stderr, "icedem run: the hull starts inside the ice: %d spheres inside or touching it were removed\n",
+    std::fprintf(stderr,
+                 "icedem run: the hull starts inside the ice: %d spheres inside or touching it "
+                 "were removed\n",
                  sim.removed_at_start());
-  std::fprintf(stderr, "icedem run: %s: %d particles in %d layer(s) of d = %.4g m, %d bonds, dt = %.4g s (limit %.4g s), %d thread(s)\n",
-               scene.c_str(), sim.particles().size(), sim.layers(), sim.particle_diameter(), sim.bonds_total(),
-               sim.dt(), sim.step_limit().limit, threads);
+  std::fprintf(stderr,
+               "icedem run: %s: %d particles in %d layer(s) of d = %.4g m, %d bonds, dt = %.4g s "
+               "(limit %.4g s), %d thread(s)\n",
+               scene.c_str(), sim.particles().size(), sim.layers(), sim.particle_diameter(),
+               sim.bonds_total(), sim.dt(), sim.step_limit().limit, threads);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -213,7 +242,8 @@ int cmd_run(int argc, char** argv) {
   const double duration = p.run.duration, interval = p.run.output_interval;
   const double stop_at = until > 0 ? std::min(until, duration) : duration;
   const double ck_every = p.run.checkpoint_interval;
-  double next_ck = ck_every > 0 ? ck_every * (std::floor(sim.time() / ck_every + 1e-9) + 1) : INFINITY;
+  double next_ck =
+      ck_every > 0 ? ck_every * (std::floor(sim.time() / ck_every + 1e-9) + 1) : INFINITY;
   // Checkpoints by wall clock too, so a run that is killed hard (out of memory, a reboot)
   // loses at most this much; each is taken at an output row, like the simulated-time ones.
   const double ck_wall_every = p.run.checkpoint_wall_interval;
@@ -223,7 +253,9 @@ int cmd_run(int argc, char** argv) {
   double checkpoint_t = ckpt.empty() ? -1 : sim.time();  // s, time of the newest intact checkpoint
   std::string status = "complete", why;
   int code = kExitOk;
-  auto wall_now = [&] { return drv.wall_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto wall_now = [&] {
+    return drv.wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   try {
     while (sim.time() < stop_at - 1e-9 * duration) {
       if (vtk && sim.time() >= next_vtk - 1e-9 * interval) {
@@ -259,13 +291,16 @@ int cmd_run(int argc, char** argv) {
         if (event) {
           if (progress) std::fprintf(stderr, "\n");
           std::fprintf(stderr,
-                       "icedem run: energy watch: the balance moved by %+.4g J in the interval ending at t = %.4f s "
-                       "(threshold %.4g J); the largest one-step error of a part's books was %s's, %+.4g J at "
+                       "icedem run: energy watch: the balance moved by %+.4g J in the interval "
+                       "ending at t = %.4f s "
+                       "(threshold %.4g J); the largest one-step error of a part's books was %s's, "
+                       "%+.4g J at "
                        "t = %.6f s\n",
                        ev.size_j, ev.t_s, ev.threshold_j, ev.part.c_str(), ev.part_j, ev.part_t_s);
           if (strict_energy) {
             char buf[200];
-            std::snprintf(buf, sizeof buf, "energy event at t = %.4f s: the balance moved by %+.4g J (%s)", ev.t_s,
+            std::snprintf(buf, sizeof buf,
+                          "energy event at t = %.4f s: the balance moved by %+.4g J (%s)", ev.t_s,
                           ev.size_j, ev.part.c_str());
             status = std::string("diverged: ") + buf + " (--strict-energy)";
             code = kExitDiverged;
@@ -279,7 +314,8 @@ int cmd_run(int argc, char** argv) {
         }
         const bool by_time = sim.time() >= next_ck - 1e-9 * interval;
         const bool by_wall =
-            ck_wall_every > 0 && std::chrono::duration<double>(Clock::now() - last_ck_wall).count() >= ck_wall_every;
+            ck_wall_every > 0 &&
+            std::chrono::duration<double>(Clock::now() - last_ck_wall).count() >= ck_wall_every;
         if (by_time || by_wall) {
           DriverState snap = drv;  // the wall time so far goes into the checkpoint only
           snap.wall_before = wall_now();
@@ -298,9 +334,9 @@ int cmd_run(int argc, char** argv) {
         last_print = Clock::now();
         const double wall = std::chrono::duration<double>(last_print - t0).count();
         const double rate = (sim.time() - 0) / std::max(wall, 1e-9);
-        std::fprintf(stderr, "\r  t = %.2f / %.2f s   %.0f steps/s   %d bonds broken   %s left    ", sim.time(), duration,
-                     static_cast<double>(sim.steps() - start_steps) / wall, sim.bonds_broken(),
-                     format_duration((stop_at - sim.time()) / rate).c_str());
+        std::fprintf(stderr, "\r  t = %.2f / %.2f s   %.0f steps/s   %d bonds broken   %s left    ",
+                     sim.time(), duration, static_cast<double>(sim.steps() - start_steps) / wall,
+                     sim.bonds_broken(), format_duration((stop_at - sim.time()) / rate).c_str());
       }
     }
     if (progress) std::fprintf(stderr, "\n");
@@ -318,10 +354,14 @@ int cmd_run(int argc, char** argv) {
       checkpoint_t = sim.time();
     }
     rec->finish(sim, code == kExitOk, status, wall, threads, fs::absolute(scene).string());
-    std::fprintf(stderr, "icedem run: %s after %lld steps in %s; %d of %d bonds broken; results in %s\n", status.c_str(),
-                 sim.steps(), format_duration(wall).c_str(), sim.bonds_broken(), sim.bonds_total(), out.c_str());
+    std::fprintf(stderr,
+                 "icedem run: %s after %lld steps in %s; %d of %d bonds broken; results in %s\n",
+                 status.c_str(), sim.steps(), format_duration(wall).c_str(), sim.bonds_broken(),
+                 sim.bonds_total(), out.c_str());
     if (code == kExitFailed)
-      std::fprintf(stderr, "icedem run: checkpoint written; continue with: icedem run --resume %s\n", out.c_str());
+      std::fprintf(stderr,
+                   "icedem run: checkpoint written; continue with: icedem run --resume %s\n",
+                   out.c_str());
   } catch (const OutputError& e) {
     return stopped_by_write_failure(e.what(), out, sim.time(), checkpoint_t);
   } catch (const CheckpointError& e) {

@@ -26,7 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) { return 0xFF000000u | (b << 16) | (g << 8) | r; }
+constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) {
+  return 0xFF000000u | (b << 16) | (g << 8) | r;
+}
 
 struct Quantity {
   const char* name;   // column stem
@@ -47,25 +49,31 @@ double rel_err(double f, double ref) {
   return std::abs(f - ref) / std::abs(ref);
 }
 
-std::string pct(double e) { return std::isfinite(e) ? fmt(100 * e, 3) + "%" : "-"; }
+std::string pct(double e) {
+  return std::isfinite(e) ? fmt(100 * e, 3) + "%" : "-";
+}
 
 }  // namespace
 
 int cmd_study(int argc, char** argv) {
-  Args args("icedem study", "icedem study SCENE --vary KEY=LIST [--vary ...] [--jobs N] [--set KEY=VALUE]... --out DIR",
-            "A convergence study: runs SCENE for each value of the first --vary key (e.g. run.dt or\n"
-            "ice.particle_diameter) like `icedem sweep`, then compares the mean and peak resistance\n"
-            "over the steady stage, the bonds broken and the typical breaking length of every case\n"
-            "with the finest one (the smallest value of the key), extrapolates them to h -> 0 from the\n"
-            "three finest (Richardson) with the observed order p, and sets the errors against the\n"
-            "wall-clock seconds. Further --vary keys make one study per combination. Writes\n"
-            "DIR/study.csv, DIR/study.md (the verdict: the cheapest case within 5% and within 10%)\n"
-            "and DIR/study.png. Exit codes: 0 every case complete, 1 some case failed, 2 bad input.");
+  Args args(
+      "icedem study",
+      "icedem study SCENE --vary KEY=LIST [--vary ...] [--jobs N] [--set KEY=VALUE]... --out DIR",
+      "A convergence study: runs SCENE for each value of the first --vary key (e.g. run.dt or\n"
+      "ice.particle_diameter) like `icedem sweep`, then compares the mean and peak resistance\n"
+      "over the steady stage, the bonds broken and the typical breaking length of every case\n"
+      "with the finest one (the smallest value of the key), extrapolates them to h -> 0 from the\n"
+      "three finest (Richardson) with the observed order p, and sets the errors against the\n"
+      "wall-clock seconds. Further --vary keys make one study per combination. Writes\n"
+      "DIR/study.csv, DIR/study.md (the verdict: the cheapest case within 5% and within 10%)\n"
+      "and DIR/study.png. Exit codes: 0 every case complete, 1 some case failed, 2 bad input.");
   args.positional("SCENE", "scene file (TOML)");
-  args.option("vary", "KEY=LIST", "", "the refined key and its values; more --vary: one study per combination", true);
+  args.option("vary", "KEY=LIST", "",
+              "the refined key and its values; more --vary: one study per combination", true);
   args.option("set", "KEY=VALUE", "", "override a scene key in every case", true);
   args.option("out", "DIR", "out/<scene name>-study", "output folder");
-  args.option("jobs", "N", "1", "cases run side by side (at most the number of cores; >1 perturbs wall-clock times)");
+  args.option("jobs", "N", "1",
+              "cases run side by side (at most the number of cores; >1 perturbs wall-clock times)");
   args.option("threads", "N", "cores / jobs", "OpenMP threads of each case");
   args.option("size", "WxH", "1200x750", "size of study.png in pixels");
 
@@ -79,23 +87,29 @@ int cmd_study(int argc, char** argv) {
     const std::string scene = args.get("SCENE");
     out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string() + "-study";
     for (const auto& v : args.all("vary")) axes.push_back(parse_vary(v));
-    if (axes.empty()) throw ArgError("icedem study: --vary KEY=LIST is needed (e.g. run.dt=2e-5,4e-5,8e-5)");
+    if (axes.empty())
+      throw ArgError("icedem study: --vary KEY=LIST is needed (e.g. run.dt=2e-5,4e-5,8e-5)");
     const auto table = key_table();
     for (size_t i = 0; i < axes.size(); ++i) {
-      if (!std::any_of(table.begin(), table.end(), [&](const KeyInfo& k) { return k.key == axes[i].key; }))
+      if (!std::any_of(table.begin(), table.end(),
+                       [&](const KeyInfo& k) { return k.key == axes[i].key; }))
         throw ArgError("icedem study: --vary: unknown scene key '" + axes[i].key + "'");
       for (size_t j = 0; j < i; ++j)
-        if (axes[j].key == axes[i].key) throw ArgError("icedem study: --vary " + axes[i].key + " is given twice");
+        if (axes[j].key == axes[i].key)
+          throw ArgError("icedem study: --vary " + axes[i].key + " is given twice");
     }
     for (const auto& v : axes[0].values)
       if (!(as_number(v) > 0))
-        throw ArgError("icedem study: the refined key " + axes[0].key + " needs positive numbers, got '" + v + "'");
-    if (axes[0].values.size() < 2) throw ArgError("icedem study: the refined key needs at least two values");
+        throw ArgError("icedem study: the refined key " + axes[0].key +
+                       " needs positive numbers, got '" + v + "'");
+    if (axes[0].values.size() < 2)
+      throw ArgError("icedem study: the refined key needs at least two values");
     const int cores = core_count();
     ro.jobs = args.integer("jobs");
     if (ro.jobs < 1) throw ArgError("icedem study: --jobs must be >= 1");
     if (ro.jobs > cores) {
-      std::fprintf(stderr, "icedem study: --jobs %d is more than the %d core(s); using %d\n", ro.jobs, cores, cores);
+      std::fprintf(stderr, "icedem study: --jobs %d is more than the %d core(s); using %d\n",
+                   ro.jobs, cores, cores);
       ro.jobs = cores;
     }
     ro.threads = args.has("threads") ? args.integer("threads") : std::max(1, cores / ro.jobs);
@@ -104,9 +118,10 @@ int cmd_study(int argc, char** argv) {
       int a = 0, b = 0;
       char x = 0, extra = 0;
       const std::string s = args.get("size");
-      if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 || b < 64 ||
-          a > 8192 || b > 8192)
-        throw ArgError("icedem study: --size must be WIDTHxHEIGHT, each 64..8192 (got '" + s + "')");
+      if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 ||
+          b < 64 || a > 8192 || b > 8192)
+        throw ArgError("icedem study: --size must be WIDTHxHEIGHT, each 64..8192 (got '" + s +
+                       "')");
       w = a, h = b;
     }
     ro.scene = scene;
@@ -120,7 +135,8 @@ int cmd_study(int argc, char** argv) {
     }
     std::error_code ec;
     fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out)) throw ArgError("icedem study: cannot create the output folder " + out);
+    if (ec || !fs::is_directory(out))
+      throw ArgError("icedem study: cannot create the output folder " + out);
     cases = make_grid(axes, out);
   } catch (const ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
@@ -128,8 +144,9 @@ int cmd_study(int argc, char** argv) {
   }
 
   const std::string& key = axes[0].key;
-  std::printf("icedem study: %zu case(s) of %s refining %s, %d at a time, %d thread(s) each, into %s\n",
-              cases.size(), ro.scene.c_str(), key.c_str(), ro.jobs, ro.threads, out.c_str());
+  std::printf(
+      "icedem study: %zu case(s) of %s refining %s, %d at a time, %d thread(s) each, into %s\n",
+      cases.size(), ro.scene.c_str(), key.c_str(), ro.jobs, ro.threads, out.c_str());
   std::fflush(stdout);
   const std::vector<CaseOutcome> res = run_cases(ro, cases);
   auto ok = [&](size_t k) { return res[k].summary.present && res[k].summary.complete; };
@@ -161,30 +178,43 @@ int cmd_study(int argc, char** argv) {
   md << "Command: `icedem study " << ro.scene;
   for (const auto& v : args.all("vary")) md << " --vary " << v;
   for (const auto& s : ro.common_sets) md << " --set " << s;
-  md << " --out " << out << "` (" << ro.jobs << " case(s) at a time, " << ro.threads << " thread(s) each)\n\n";
-  md << "Quantities: mean and peak resistance over the steady stage, bonds broken at the end of the run,\n"
-        "typical breaking length (summary.json `breaking_length`: median size of the broken-off pieces; blank\n"
-        "when the run does not write it). Error = |f - f_finest| / |f_finest|, the finest case being the one\n"
-        "with the smallest " << key << " that completed (its own error is 0 by definition and is not plotted).\n"
-        "h for the extrapolation is " << (actual_d ? "the diameter the lattice actually used (summary.json particle_diameter)"
-                                         : actual_dt ? "the step actually used (summary.json dt)"
-                                                     : "the value of the key") << ".\n";
+  md << " --out " << out << "` (" << ro.jobs << " case(s) at a time, " << ro.threads
+     << " thread(s) each)\n\n";
+  md << "Quantities: mean and peak resistance over the steady stage, bonds broken at the end of "
+        "the run,\n"
+        "typical breaking length (summary.json `breaking_length`: median size of the broken-off "
+        "pieces; blank\n"
+        "when the run does not write it). Error = |f - f_finest| / |f_finest|, the finest case "
+        "being the one\n"
+        "with the smallest "
+     << key
+     << " that completed (its own error is 0 by definition and is not plotted).\n"
+        "h for the extrapolation is "
+     << (actual_d    ? "the diameter the lattice actually used (summary.json particle_diameter)"
+         : actual_dt ? "the step actually used (summary.json dt)"
+                     : "the value of the key")
+     << ".\n";
   if (actual_d)
-    md << "Bonds broken is a count: a finer lattice has more bonds to break, so its error in d mixes\n"
-          "discretisation with the bond count itself; judge it by the resistance and the breaking length.\n";
+    md << "Bonds broken is a count: a finer lattice has more bonds to break, so its error in d "
+          "mixes\n"
+          "discretisation with the bond count itself; judge it by the resistance and the breaking "
+          "length.\n";
   md << "\n";
-  xcsv << "study,quantity,h1,h2,h3,f1,f2,f3,order_p,extrapolated,finest_error_vs_extrapolated,note\n";
+  xcsv << "study,quantity,h1,h2,h3,f1,f2,f3,order_p,extrapolated,finest_error_vs_extrapolated,"
+          "note\n";
   std::vector<std::string> verdicts;
 
   // Sampling noise of each case's steady mean resistance (batch means over five parts of the
   // steady stage): a difference between cases below about twice this is not resolved.
   std::vector<double> mean_se(cases.size(), kNaN);
   for (size_t k = 0; k < cases.size(); ++k)
-    if (res[k].summary.present && res[k].summary.complete) mean_se[k] = steady_mean_stderr(cases[k].dir, res[k].summary);
+    if (res[k].summary.present && res[k].summary.complete)
+      mean_se[k] = steady_mean_stderr(cases[k].dir, res[k].summary);
 
   for (auto& [glabel, ks] : groups) {
     std::vector<size_t> order = ks;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return h_of(a) < h_of(b); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return h_of(a) < h_of(b); });
     size_t fine = SIZE_MAX;
     for (size_t k : order)
       if (ok(k)) {
@@ -203,7 +233,8 @@ int cmd_study(int argc, char** argv) {
       finest_of[k] = fine;
       double m = kNaN;
       for (int q = 0; q < kNq; ++q) {
-        err[k][q] = ok(k) ? rel_err(res[k].summary.*kQuantities[q].field, F.*kQuantities[q].field) : kNaN;
+        err[k][q] =
+            ok(k) ? rel_err(res[k].summary.*kQuantities[q].field, F.*kQuantities[q].field) : kNaN;
         if (std::isfinite(err[k][q])) m = std::isfinite(m) ? std::max(m, err[k][q]) : err[k][q];
       }
       max_err[k] = m;
@@ -214,8 +245,8 @@ int cmd_study(int argc, char** argv) {
       auto diff = [&](const char* what, double a, double b, int digits, const char* unit) {
         if (!std::isfinite(a) || !std::isfinite(b)) return;
         if (std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b))) return;
-        c += (c.empty() ? "" : "; ") + std::string(what) + " " + fmt(b, digits) + unit + " (finest " + fmt(a, digits) +
-             unit + ")";
+        c += (c.empty() ? "" : "; ") + std::string(what) + " " + fmt(b, digits) + unit +
+             " (finest " + fmt(a, digits) + unit + ")";
       };
       if (k != fine && s.present) {
         // The refined key itself is not "something else".
@@ -226,53 +257,68 @@ int cmd_study(int argc, char** argv) {
         if (!actual_dt) diff("dt", F.dt, s.dt, 5, " s");
         if (actual_d && std::isfinite(s.particle_diameter) &&
             std::abs(s.particle_diameter - as_number(cases[k].values[0])) > 1e-9)
-          c += (c.empty() ? "" : "; ") + std::string("lattice used d = ") + fmt(s.particle_diameter, 5) +
-               " m for the requested " + cases[k].values[0] + " m";
+          c += (c.empty() ? "" : "; ") + std::string("lattice used d = ") +
+               fmt(s.particle_diameter, 5) + " m for the requested " + cases[k].values[0] + " m";
       }
-      changes[k] = k == fine ? "(finest case)" : !s.present ? "(no summary)" : c.empty() ? "nothing else" : c;
+      changes[k] = k == fine    ? "(finest case)"
+                   : !s.present ? "(no summary)"
+                   : c.empty()  ? "nothing else"
+                                : c;
     }
 
     // Richardson from the three finest complete cases with a value.
-    md << "| quantity | finest | h1, h2, h3 | order p | extrapolated (h -> 0) | finest vs extrapolated | note |\n"
+    md << "| quantity | finest | h1, h2, h3 | order p | extrapolated (h -> 0) | finest vs "
+          "extrapolated | note |\n"
           "|---|---|---|---|---|---|---|\n";
     for (int q = 0; q < kNq; ++q) {
       std::vector<size_t> use;
       for (size_t k : order)
-        if (ok(k) && std::isfinite(res[k].summary.*kQuantities[q].field) && use.size() < 3) use.push_back(k);
+        if (ok(k) && std::isfinite(res[k].summary.*kQuantities[q].field) && use.size() < 3)
+          use.push_back(k);
       const double ff = F.*kQuantities[q].field;
       Richardson R;
       std::string hs;
       if (use.size() == 3) {
-        R = richardson(h_of(use[0]), h_of(use[1]), h_of(use[2]), res[use[0]].summary.*kQuantities[q].field,
-                       res[use[1]].summary.*kQuantities[q].field, res[use[2]].summary.*kQuantities[q].field);
+        R = richardson(
+            h_of(use[0]), h_of(use[1]), h_of(use[2]), res[use[0]].summary.*kQuantities[q].field,
+            res[use[1]].summary.*kQuantities[q].field, res[use[2]].summary.*kQuantities[q].field);
         hs = fmt(h_of(use[0]), 4) + ", " + fmt(h_of(use[1]), 4) + ", " + fmt(h_of(use[2]), 4);
       } else {
-        R.note = use.size() < 3 && std::isfinite(ff) ? "fewer than 3 complete cases with a value" : "no value";
+        R.note = use.size() < 3 && std::isfinite(ff) ? "fewer than 3 complete cases with a value"
+                                                     : "no value";
       }
       if (R.ok)
         for (size_t k : ks)
           if (ok(k)) err_x[k][q] = rel_err(res[k].summary.*kQuantities[q].field, R.extrapolated);
       const double fe = R.ok ? rel_err(ff, R.extrapolated) : kNaN;
-      md << "| " << kQuantities[q].label << " | " << (std::isfinite(ff) ? fmt(ff, 5) + " " + kQuantities[q].unit : "-")
-         << " | " << (hs.empty() ? "-" : hs) << " | " << (std::isfinite(R.p) ? fmt(R.p, 3) : "-") << " | "
-         << (R.ok ? fmt(R.extrapolated, 5) + " " + kQuantities[q].unit : "-") << " | " << pct(fe) << " | "
-         << (R.note.empty() ? "" : R.note) << " |\n";
+      md << "| " << kQuantities[q].label << " | "
+         << (std::isfinite(ff) ? fmt(ff, 5) + " " + kQuantities[q].unit : "-") << " | "
+         << (hs.empty() ? "-" : hs) << " | " << (std::isfinite(R.p) ? fmt(R.p, 3) : "-") << " | "
+         << (R.ok ? fmt(R.extrapolated, 5) + " " + kQuantities[q].unit : "-") << " | " << pct(fe)
+         << " | " << (R.note.empty() ? "" : R.note) << " |\n";
       xcsv << csv_field(glabel) << "," << kQuantities[q].name << ",";
       for (int i = 0; i < 3; ++i) xcsv << (use.size() == 3 ? fmt(h_of(use[i]), 9) : "") << ",";
-      for (int i = 0; i < 3; ++i) xcsv << (use.size() == 3 ? fmt(res[use[i]].summary.*kQuantities[q].field, 9) : "") << ",";
-      xcsv << fmt(R.p, 6) << "," << fmt(R.extrapolated, 9) << "," << fmt(fe, 6) << "," << csv_field(R.note) << "\n";
+      for (int i = 0; i < 3; ++i)
+        xcsv << (use.size() == 3 ? fmt(res[use[i]].summary.*kQuantities[q].field, 9) : "") << ",";
+      xcsv << fmt(R.p, 6) << "," << fmt(R.extrapolated, 9) << "," << fmt(fe, 6) << ","
+           << csv_field(R.note) << "\n";
     }
 
     // How much of the mean resistance's error is sampling noise.
     if (std::isfinite(mean_se[fine]) && std::isfinite(F.mean_resistance) && F.mean_resistance != 0)
-      md << "\n**Noise floor:** the finest case's steady mean resistance has a batch-means error of "
-         << fmt(mean_se[fine] / 1e3, 3) << " kN (" << pct(mean_se[fine] / std::abs(F.mean_resistance))
-         << " of it; five batches over its steady stage). Mean-resistance errors below about twice that, "
+      md << "\n**Noise floor:** the finest case's steady mean resistance has a batch-means error "
+            "of "
+         << fmt(mean_se[fine] / 1e3, 3) << " kN ("
+         << pct(mean_se[fine] / std::abs(F.mean_resistance))
+         << " of it; five batches over its steady stage). Mean-resistance errors below about twice "
+            "that, "
          << pct(2 * mean_se[fine] / std::abs(F.mean_resistance))
-         << ", are sampling noise of a chaotic fracture sequence, not refinement error; the `+-` column "
+         << ", are sampling noise of a chaotic fracture sequence, not refinement error; the `+-` "
+            "column "
             "below gives each case's own.\n";
 
-    // Verdict: the cheapest case whose largest error (over the quantities it has) is under the bound.
+    // Verdict: the cheapest case whose largest error (over the quantities it has) is under the
+    // bound.
     std::string compared, skipped;
     for (int q = 0; q < kNq; ++q) {
       const double ff = F.*kQuantities[q].field;
@@ -286,24 +332,32 @@ int cmd_study(int argc, char** argv) {
       size_t best = SIZE_MAX;
       for (size_t k : ks) {
         if (!ok(k) || !std::isfinite(max_err[k]) || max_err[k] >= bound) continue;
-        if (best == SIZE_MAX || res[k].summary.wall_seconds < res[best].summary.wall_seconds) best = k;
+        if (best == SIZE_MAX || res[k].summary.wall_seconds < res[best].summary.wall_seconds)
+          best = k;
       }
       std::string v;
       char buf[512];
       if (best == SIZE_MAX) {
         v = "no case";
       } else if (best == fine) {
-        std::snprintf(buf, sizeof buf, "only the finest case itself (case-%03zu, %s = %s, %.1f s): no coarser case stays within %g%%",
-                      best, key.c_str(), cases[best].values[0].c_str(), res[best].summary.wall_seconds, 100 * bound);
+        std::snprintf(buf, sizeof buf,
+                      "only the finest case itself (case-%03zu, %s = %s, %.1f s): no coarser case "
+                      "stays within %g%%",
+                      best, key.c_str(), cases[best].values[0].c_str(),
+                      res[best].summary.wall_seconds, 100 * bound);
         v = buf;
       } else {
-        std::snprintf(buf, sizeof buf, "case-%03zu, %s = %s: %.1f s wall clock (%.2gx cheaper than the finest's %.1f s), largest error %s",
-                      best, key.c_str(), cases[best].values[0].c_str(), res[best].summary.wall_seconds,
-                      res[fine].summary.wall_seconds / res[best].summary.wall_seconds, res[fine].summary.wall_seconds,
-                      pct(max_err[best]).c_str());
+        std::snprintf(buf, sizeof buf,
+                      "case-%03zu, %s = %s: %.1f s wall clock (%.2gx cheaper than the finest's "
+                      "%.1f s), largest error %s",
+                      best, key.c_str(), cases[best].values[0].c_str(),
+                      res[best].summary.wall_seconds,
+                      res[fine].summary.wall_seconds / res[best].summary.wall_seconds,
+                      res[fine].summary.wall_seconds, pct(max_err[best]).c_str());
         v = buf;
       }
-      const std::string line = "cheapest within " + fmt(100 * bound, 2) + "% of the finest" + title + ": " + v +
+      const std::string line = "cheapest within " + fmt(100 * bound, 2) + "% of the finest" +
+                               title + ": " + v +
                                (compared.empty() ? "" : " [compared: " + compared + "]");
       verdicts.push_back(line);
       md << "- " << line << "\n";
@@ -318,24 +372,30 @@ int cmd_study(int argc, char** argv) {
           if (ok(k) && std::isfinite(err[k][q]) && err[k][q] < bound &&
               (best == SIZE_MAX || res[k].summary.wall_seconds < res[best].summary.wall_seconds))
             best = k;
-        md << " " << (best == SIZE_MAX ? std::string("none") : key + " = " + cases[best].values[0] + " (" +
-                                                                  fmt(res[best].summary.wall_seconds, 3) + " s)")
+        md << " "
+           << (best == SIZE_MAX ? std::string("none")
+                                : key + " = " + cases[best].values[0] + " (" +
+                                      fmt(res[best].summary.wall_seconds, 3) + " s)")
            << (bound == 0.05 ? " /" : "\n");
       }
     }
-    md << "\nThe errors are against the finest case, which is itself not converged: a case close to it is\n"
-          "close to the finest run, not necessarily to the answer. Where the extrapolation is ok, the\n"
-          "column `*_err_vs_extrapolated` of study.csv gives the distance to the h -> 0 estimate.\n\n";
+    md << "\nThe errors are against the finest case, which is itself not converged: a case close "
+          "to it is\n"
+          "close to the finest run, not necessarily to the answer. Where the extrapolation is ok, "
+          "the\n"
+          "column `*_err_vs_extrapolated` of study.csv gives the distance to the h -> 0 "
+          "estimate.\n\n";
   }
 
   // study.csv
   std::ostringstream csv;
   csv << "case";
   for (const auto& a : axes) csv << "," << csv_field(a.key);
-  csv << ",h_used,status,wall_seconds,threads,particle_diameter_m,layers,particles,bonds,dt_s,steps";
+  csv << ",h_used,status,wall_seconds,threads,particle_diameter_m,layers,particles,bonds,dt_s,"
+         "steps";
   for (const auto& q : kQuantities)
-    csv << "," << q.name << (q.unit[0] ? std::string("_") + q.unit : "") << "," << q.name << "_err_vs_finest," << q.name
-        << "_err_vs_extrapolated";
+    csv << "," << q.name << (q.unit[0] ? std::string("_") + q.unit : "") << "," << q.name
+        << "_err_vs_finest," << q.name << "_err_vs_extrapolated";
   csv << ",max_err_vs_finest,finest_case,changes_vs_finest,dir,mean_resistance_stderr_N\n";
   int failed = 0;
   for (size_t k = 0; k < cases.size(); ++k) {
@@ -343,48 +403,62 @@ int cmd_study(int argc, char** argv) {
     if (!ok(k)) ++failed;
     csv << k;
     for (const auto& v : cases[k].values) csv << "," << csv_field(v);
-    csv << "," << fmt(h_of(k), 9) << "," << csv_field(res[k].status) << "," << fmt(s.wall_seconds, 6) << ","
-        << fmt(s.threads, 3) << "," << fmt(s.particle_diameter, 9) << "," << fmt(s.layers, 3) << ","
-        << fmt(s.particles, 12) << "," << fmt(s.bonds, 12) << "," << fmt(s.dt, 9) << "," << fmt(s.steps, 12);
+    csv << "," << fmt(h_of(k), 9) << "," << csv_field(res[k].status) << ","
+        << fmt(s.wall_seconds, 6) << "," << fmt(s.threads, 3) << "," << fmt(s.particle_diameter, 9)
+        << "," << fmt(s.layers, 3) << "," << fmt(s.particles, 12) << "," << fmt(s.bonds, 12) << ","
+        << fmt(s.dt, 9) << "," << fmt(s.steps, 12);
     for (int q = 0; q < kNq; ++q)
-      csv << "," << fmt(ok(k) ? s.*kQuantities[q].field : kNaN, 9) << "," << fmt(err[k][q], 6) << ","
-          << fmt(err_x[k][q], 6);
+      csv << "," << fmt(ok(k) ? s.*kQuantities[q].field : kNaN, 9) << "," << fmt(err[k][q], 6)
+          << "," << fmt(err_x[k][q], 6);
     csv << "," << fmt(max_err[k], 6) << ","
-        << (finest_of[k] == SIZE_MAX ? std::string() : std::to_string(finest_of[k])) << "," << csv_field(changes[k])
-        << "," << csv_field(fs::path(cases[k].dir).filename().string()) << "," << fmt(mean_se[k], 9) << "\n";
+        << (finest_of[k] == SIZE_MAX ? std::string() : std::to_string(finest_of[k])) << ","
+        << csv_field(changes[k]) << "," << csv_field(fs::path(cases[k].dir).filename().string())
+        << "," << fmt(mean_se[k], 9) << "\n";
   }
 
   // Per-case table in study.md and on stdout.
-  md << "## Cases\n\n| case | " << key << " | h used | status | wall (s) | mean R (kN) | +- (kN) | err | peak R (kN) | err | bonds broken | err | breaking length (m) | err | what else changed |\n"
+  md << "## Cases\n\n| case | " << key
+     << " | h used | status | wall (s) | mean R (kN) | +- (kN) | err | peak R (kN) | err | bonds "
+        "broken | err | breaking length (m) | err | what else changed |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::printf("\n%-8s %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", "case", key.c_str(), "h used", "wall(s)",
-              "mean(kN)", "err", "peak(kN)", "err", "bonds", "err", "brk(m)", "err", "status");
+  std::printf("\n%-8s %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", "case", key.c_str(),
+              "h used", "wall(s)", "mean(kN)", "err", "peak(kN)", "err", "bonds", "err", "brk(m)",
+              "err", "status");
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseSummary& s = res[k].summary;
     const bool good = ok(k);
-    auto kn = [&](double v) { return good && std::isfinite(v) ? fmt(v / 1e3, 4) : std::string("-"); };
-    auto pl = [&](double v, int d) { return good && std::isfinite(v) ? fmt(v, d) : std::string("-"); };
-    md << "| case-" << (k < 10 ? "00" : k < 100 ? "0" : "") << k << " | " << cases[k].values[0] << " | " << fmt(h_of(k), 4)
-       << " | " << res[k].status << " | " << pl(s.wall_seconds, 4) << " | " << kn(s.mean_resistance) << " | "
-       << kn(mean_se[k]) << " | " << pct(err[k][0]) << " | " << kn(s.max_resistance) << " | " << pct(err[k][1]) << " | " << pl(s.bonds_broken, 8)
-       << " | " << pct(err[k][2]) << " | " << pl(s.breaking_length, 4) << " | " << pct(err[k][3]) << " | " << changes[k]
-       << " |\n";
-    std::printf("case-%03zu %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", k, cases[k].values[0].c_str(),
-                fmt(h_of(k), 4).c_str(), pl(s.wall_seconds, 4).c_str(), kn(s.mean_resistance).c_str(),
-                pct(err[k][0]).c_str(), kn(s.max_resistance).c_str(), pct(err[k][1]).c_str(),
-                pl(s.bonds_broken, 8).c_str(), pct(err[k][2]).c_str(), pl(s.breaking_length, 4).c_str(),
-                pct(err[k][3]).c_str(), res[k].status.c_str());
+    auto kn = [&](double v) {
+      return good && std::isfinite(v) ? fmt(v / 1e3, 4) : std::string("-");
+    };
+    auto pl = [&](double v, int d) {
+      return good && std::isfinite(v) ? fmt(v, d) : std::string("-");
+    };
+    md << "| case-"
+       << (k < 10    ? "00"
+           : k < 100 ? "0"
+                     : "")
+       << k << " | " << cases[k].values[0] << " | " << fmt(h_of(k), 4) << " | " << res[k].status
+       << " | " << pl(s.wall_seconds, 4) << " | " << kn(s.mean_resistance) << " | "
+       << kn(mean_se[k]) << " | " << pct(err[k][0]) << " | " << kn(s.max_resistance) << " | "
+       << pct(err[k][1]) << " | " << pl(s.bonds_broken, 8) << " | " << pct(err[k][2]) << " | "
+       << pl(s.breaking_length, 4) << " | " << pct(err[k][3]) << " | " << changes[k] << " |\n";
+    std::printf("case-%03zu %12s %10s %9s %11s %7s %11s %7s %9s %7s %9s %7s  %s\n", k,
+                cases[k].values[0].c_str(), fmt(h_of(k), 4).c_str(), pl(s.wall_seconds, 4).c_str(),
+                kn(s.mean_resistance).c_str(), pct(err[k][0]).c_str(), kn(s.max_resistance).c_str(),
+                pct(err[k][1]).c_str(), pl(s.bonds_broken, 8).c_str(), pct(err[k][2]).c_str(),
+                pl(s.breaking_length, 4).c_str(), pct(err[k][3]).c_str(), res[k].status.c_str());
   }
   md << "\n";
 
   // study.png: log-log error against wall-clock seconds.
   Chart ch;
-  ch.title = "Error against the finest case vs cost: " + key + " (" + fs::path(ro.scene).stem().string() +
-             "; finest case, error 0, not shown)";
+  ch.title = "Error against the finest case vs cost: " + key + " (" +
+             fs::path(ro.scene).stem().string() + "; finest case, error 0, not shown)";
   ch.x_label = "wall-clock seconds of the run";
   ch.y_label = "relative error against the finest case (%)";
   ch.log_x = ch.log_y = true;
-  const uint32_t colors[kNq] = {rgb(31, 119, 180), rgb(214, 39, 40), rgb(44, 160, 44), rgb(148, 103, 189)};
+  const uint32_t colors[kNq] = {rgb(31, 119, 180), rgb(214, 39, 40), rgb(44, 160, 44),
+                                rgb(148, 103, 189)};
   size_t plotted = 0;
   for (const auto& [glabel, ks] : groups) {
     std::vector<size_t> order = ks;
@@ -430,14 +504,16 @@ int cmd_study(int argc, char** argv) {
   if (!plots_available()) {
     perr = plots_unavailable_reason();
   } else if (plotted == 0) {
-    perr = "no case has a positive error to plot on log axes (fewer than two complete cases, or every "
-           "compared quantity identical to the finest case or undefined)";
+    perr =
+        "no case has a positive error to plot on log axes (fewer than two complete cases, or every "
+        "compared quantity identical to the finest case or undefined)";
   } else if (write_chart_png(ch, png, w, h, &perr)) {
     have_png = true;
   }
   if (!have_png) std::printf("\nicedem study: no study.png: %s\n", perr.c_str());
   md << "## study.png\n\n"
-     << (have_png ? "Relative error against the finest case (log) vs wall-clock seconds (log), one line per quantity.\n"
+     << (have_png ? "Relative error against the finest case (log) vs wall-clock seconds (log), one "
+                    "line per quantity.\n"
                   : "Not drawn: " + perr + "\n");
 
   try {
@@ -450,8 +526,10 @@ int cmd_study(int argc, char** argv) {
   }
   std::printf("\n");
   for (const auto& v : verdicts) std::printf("icedem study: %s\n", v.c_str());
-  std::printf("icedem study: study.csv, study_extrapolation.csv, study.md%s in %s; %d of %zu case(s) failed\n",
-              have_png ? ", study.png" : "", out.c_str(), failed, cases.size());
+  std::printf(
+      "icedem study: study.csv, study_extrapolation.csv, study.md%s in %s; %d of %zu case(s) "
+      "failed\n",
+      have_png ? ", study.png" : "", out.c_str(), failed, cases.size());
   return failed ? kExitFailed : kExitOk;
 }
 

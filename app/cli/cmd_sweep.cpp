@@ -25,13 +25,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) { return 0xFF000000u | (b << 16) | (g << 8) | r; }
+constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) {
+  return 0xFF000000u | (b << 16) | (g << 8) | r;
+}
 
 void parse_size(const std::string& s, int* w, int* h) {
   int a = 0, b = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 || b < 64 || a > 8192 ||
-      b > 8192)
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 || b < 64 ||
+      a > 8192 || b > 8192)
     throw ArgError("--size must be WIDTHxHEIGHT, each 64..8192, e.g. 1200x750 (got '" + s + "')");
   *w = a, *h = b;
 }
@@ -39,28 +41,35 @@ void parse_size(const std::string& s, int* w, int* h) {
 void check_keys(const std::vector<VaryAxis>& axes, const std::string& cmd) {
   const auto table = key_table();
   for (size_t i = 0; i < axes.size(); ++i) {
-    const bool known = std::any_of(table.begin(), table.end(), [&](const KeyInfo& k) { return k.key == axes[i].key; });
-    if (!known) throw ArgError(cmd + ": --vary: unknown scene key '" + axes[i].key + "' (`icedem scene keys` lists them)");
+    const bool known = std::any_of(table.begin(), table.end(),
+                                   [&](const KeyInfo& k) { return k.key == axes[i].key; });
+    if (!known)
+      throw ArgError(cmd + ": --vary: unknown scene key '" + axes[i].key +
+                     "' (`icedem scene keys` lists them)");
     for (size_t j = 0; j < i; ++j)
-      if (axes[j].key == axes[i].key) throw ArgError(cmd + ": --vary " + axes[i].key + " is given twice");
+      if (axes[j].key == axes[i].key)
+        throw ArgError(cmd + ": --vary " + axes[i].key + " is given twice");
   }
 }
 
 }  // namespace
 
 int cmd_sweep(int argc, char** argv) {
-  Args args("icedem sweep",
-            "icedem sweep SCENE --vary KEY=LIST_OR_RANGE [--vary ...] [--jobs N] [--set KEY=VALUE]... --out DIR",
-            "Runs SCENE once for every combination of the varied keys (a full grid), each case as its\n"
-            "own `icedem run` in DIR/case-NNN (its log in DIR/case-NNN/run.log). LIST is 0.5,1,2;\n"
-            "RANGE is lo:hi:step, hi included (ice.thickness=0.5:1.1:0.1 gives 7 values). A failed\n"
-            "case is reported and the others go on; run the same command again and the cases whose\n"
-            "summary.json says complete are skipped. Writes DIR/sweep.csv, DIR/sweep.png (mean and max\n"
-            "resistance over the steady stage against the first varied key, with Lindqvist (1989) and\n"
-            "Riska et al. (1997) for the same hull and ice) and DIR/README.md. Exit codes: 0 every case\n"
-            "complete, 1 some case failed, 2 bad input.");
+  Args args(
+      "icedem sweep",
+      "icedem sweep SCENE --vary KEY=LIST_OR_RANGE [--vary ...] [--jobs N] [--set KEY=VALUE]... "
+      "--out DIR",
+      "Runs SCENE once for every combination of the varied keys (a full grid), each case as its\n"
+      "own `icedem run` in DIR/case-NNN (its log in DIR/case-NNN/run.log). LIST is 0.5,1,2;\n"
+      "RANGE is lo:hi:step, hi included (ice.thickness=0.5:1.1:0.1 gives 7 values). A failed\n"
+      "case is reported and the others go on; run the same command again and the cases whose\n"
+      "summary.json says complete are skipped. Writes DIR/sweep.csv, DIR/sweep.png (mean and max\n"
+      "resistance over the steady stage against the first varied key, with Lindqvist (1989) and\n"
+      "Riska et al. (1997) for the same hull and ice) and DIR/README.md. Exit codes: 0 every case\n"
+      "complete, 1 some case failed, 2 bad input.");
   args.positional("SCENE", "scene file (TOML)");
-  args.option("vary", "KEY=LIST_OR_RANGE", "", "a scene key and its values (repeatable: a full grid)", true);
+  args.option("vary", "KEY=LIST_OR_RANGE", "",
+              "a scene key and its values (repeatable: a full grid)", true);
   args.option("set", "KEY=VALUE", "", "override a scene key in every case", true);
   args.option("out", "DIR", "out/<scene name>-sweep", "output folder");
   args.option("jobs", "N", "1", "cases run side by side (at most the number of cores)");
@@ -80,13 +89,15 @@ int cmd_sweep(int argc, char** argv) {
     const std::string scene = args.get("SCENE");
     out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string() + "-sweep";
     for (const auto& v : args.all("vary")) axes.push_back(parse_vary(v));
-    if (axes.empty()) throw ArgError("icedem sweep: at least one --vary KEY=LIST_OR_RANGE is needed");
+    if (axes.empty())
+      throw ArgError("icedem sweep: at least one --vary KEY=LIST_OR_RANGE is needed");
     check_keys(axes, "icedem sweep");
     const int cores = core_count();
     ro.jobs = args.integer("jobs");
     if (ro.jobs < 1) throw ArgError("icedem sweep: --jobs must be >= 1");
     if (ro.jobs > cores) {
-      std::fprintf(stderr, "icedem sweep: --jobs %d is more than the %d core(s); using %d\n", ro.jobs, cores, cores);
+      std::fprintf(stderr, "icedem sweep: --jobs %d is more than the %d core(s); using %d\n",
+                   ro.jobs, cores, cores);
       ro.jobs = cores;
     }
     ro.threads = args.has("threads") ? args.integer("threads") : std::max(1, cores / ro.jobs);
@@ -108,15 +119,16 @@ int cmd_sweep(int argc, char** argv) {
     }
     std::error_code ec;
     fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out)) throw ArgError("icedem sweep: cannot create the output folder " + out);
+    if (ec || !fs::is_directory(out))
+      throw ArgError("icedem sweep: cannot create the output folder " + out);
     cases = make_grid(axes, out);
   } catch (const ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
 
-  std::printf("icedem sweep: %zu case(s) of %s, %d at a time, %d thread(s) each, into %s\n", cases.size(),
-              ro.scene.c_str(), ro.jobs, ro.threads, out.c_str());
+  std::printf("icedem sweep: %zu case(s) of %s, %d at a time, %d thread(s) each, into %s\n",
+              cases.size(), ro.scene.c_str(), ro.jobs, ro.threads, out.c_str());
   std::fflush(stdout);
   const std::vector<CaseOutcome> res = run_cases(ro, cases);
 
@@ -144,8 +156,10 @@ int cmd_sweep(int argc, char** argv) {
   std::ostringstream csv;
   csv << "case";
   for (const auto& a : axes) csv << "," << csv_field(a.key);
-  csv << ",status,exit_code,mean_resistance_N,max_resistance_N,std_resistance_N,bonds_broken,wall_seconds,"
-         "lindqvist_N,riska_N,dem_over_lindqvist,dem_over_riska,particles,layers,particle_diameter_m,steady_t0_s,"
+  csv << ",status,exit_code,mean_resistance_N,max_resistance_N,std_resistance_N,bonds_broken,wall_"
+         "seconds,"
+         "lindqvist_N,riska_N,dem_over_lindqvist,dem_over_riska,particles,layers,particle_diameter_"
+         "m,steady_t0_s,"
          "steady_t1_s,dir,mean_resistance_stderr_N\n";
   int failed = 0;
   // Uncertainty of each steady mean: batch means over five parts of the steady stage.
@@ -161,14 +175,16 @@ int cmd_sweep(int argc, char** argv) {
     csv << k;
     for (const auto& v : cases[k].values) csv << "," << csv_field(v);
     const double mean = ok ? s.mean_resistance : kNaN, max = ok ? s.max_resistance : kNaN;
-    csv << "," << csv_field(o.status) << "," << (o.skipped ? "skipped" : std::to_string(o.exit_code)) << ","
-        << fmt(mean, 9) << "," << fmt(max, 9) << "," << fmt(ok ? s.std_resistance : kNaN, 9) << ","
-        << fmt(s.bonds_broken, 12) << "," << fmt(s.wall_seconds, 6) << "," << fmt(refs[k].lindqvist_N, 9) << ","
-        << fmt(refs[k].riska_N, 9) << "," << fmt(mean / refs[k].lindqvist_N, 6) << ","
-        << fmt(mean / refs[k].riska_N, 6) << "," << fmt(s.particles, 12) << "," << fmt(s.layers, 3) << ","
-        << fmt(s.particle_diameter, 9) << "," << fmt(s.steady_t0, 6) << ","
-        << fmt(s.steady_t1, 6) << "," << csv_field(fs::path(cases[k].dir).filename().string()) << ","
-        << fmt(mean_se[k], 9) << "\n";
+    csv << "," << csv_field(o.status) << ","
+        << (o.skipped ? "skipped" : std::to_string(o.exit_code)) << "," << fmt(mean, 9) << ","
+        << fmt(max, 9) << "," << fmt(ok ? s.std_resistance : kNaN, 9) << ","
+        << fmt(s.bonds_broken, 12) << "," << fmt(s.wall_seconds, 6) << ","
+        << fmt(refs[k].lindqvist_N, 9) << "," << fmt(refs[k].riska_N, 9) << ","
+        << fmt(mean / refs[k].lindqvist_N, 6) << "," << fmt(mean / refs[k].riska_N, 6) << ","
+        << fmt(s.particles, 12) << "," << fmt(s.layers, 3) << "," << fmt(s.particle_diameter, 9)
+        << "," << fmt(s.steady_t0, 6) << "," << fmt(s.steady_t1, 6) << ","
+        << csv_field(fs::path(cases[k].dir).filename().string()) << "," << fmt(mean_se[k], 9)
+        << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
@@ -180,8 +196,8 @@ int cmd_sweep(int argc, char** argv) {
   // The table on stdout.
   std::printf("\n%-8s", "case");
   for (const auto& a : axes) std::printf(" %14s", a.key.c_str());
-  std::printf(" %11s %9s %11s %13s %10s  %s\n", "mean (kN)", "+- (kN)", "max (kN)", "Lindqvist(kN)", "DEM/Lindq",
-              "status");
+  std::printf(" %11s %9s %11s %13s %10s  %s\n", "mean (kN)", "+- (kN)", "max (kN)", "Lindqvist(kN)",
+              "DEM/Lindq", "status");
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseSummary& s = res[k].summary;
     const bool ok = s.present && s.complete;
@@ -191,9 +207,8 @@ int cmd_sweep(int argc, char** argv) {
     const double mean = ok ? s.mean_resistance : kNaN;
     const double ratio = mean / refs[k].lindqvist_N;
     std::printf(" %11s %9s %11s %13s %10s  %s\n", kn(mean).c_str(), kn(mean_se[k]).c_str(),
-                kn(ok ? s.max_resistance : kNaN).c_str(),
-                kn(refs[k].lindqvist_N).c_str(), std::isfinite(ratio) ? fmt(ratio, 3).c_str() : "-",
-                res[k].status.c_str());
+                kn(ok ? s.max_resistance : kNaN).c_str(), kn(refs[k].lindqvist_N).c_str(),
+                std::isfinite(ratio) ? fmt(ratio, 3).c_str() : "-", res[k].status.c_str());
   }
 
   // sweep.png: against the first key; one pair of DEM lines per combination of the others.
@@ -201,11 +216,13 @@ int cmd_sweep(int argc, char** argv) {
   bool numeric = true;
   for (const auto& v : ax.values) numeric = numeric && std::isfinite(as_number(v));
   Chart ch;
-  ch.title = "Ice resistance over the steady stage against " + ax.key + "  (" + fs::path(ro.scene).stem().string() + ")";
+  ch.title = "Ice resistance over the steady stage against " + ax.key + "  (" +
+             fs::path(ro.scene).stem().string() + ")";
   std::string unit;
   for (const auto& k : key_table())
     if (k.key == ax.key) unit = k.unit;
-  ch.x_label = numeric ? ax.key + (unit.empty() || unit == "-" ? "" : " (" + unit + ")") : ax.key + " (case order)";
+  ch.x_label = numeric ? ax.key + (unit.empty() || unit == "-" ? "" : " (" + unit + ")")
+                       : ax.key + " (case order)";
   ch.y_label = "resistance (kN)";
   ch.y_include_zero = true;
   std::map<std::string, std::vector<size_t>> groups;  // other keys' values -> cases
@@ -214,12 +231,15 @@ int cmd_sweep(int argc, char** argv) {
     for (size_t a = 1; a < axes.size(); ++a) g += (g.empty() ? "" : ", ") + cases[k].sets[a];
     groups[g].push_back(k);
   }
-  const uint32_t dem_colors[] = {rgb(31, 119, 180), rgb(148, 103, 189), rgb(23, 190, 207), rgb(140, 86, 75),
-                                 rgb(227, 119, 194), rgb(188, 189, 34)};
+  const uint32_t dem_colors[] = {rgb(31, 119, 180), rgb(148, 103, 189), rgb(23, 190, 207),
+                                 rgb(140, 86, 75),  rgb(227, 119, 194), rgb(188, 189, 34)};
   size_t gi = 0;
   std::vector<std::pair<std::string, analysis::LinearFit>> fits;  // per group of the other keys
   auto xval = [&](size_t k) {
-    return numeric ? as_number(cases[k].values[0]) : static_cast<double>(std::find(ax.values.begin(), ax.values.end(), cases[k].values[0]) - ax.values.begin());
+    return numeric ? as_number(cases[k].values[0])
+                   : static_cast<double>(
+                         std::find(ax.values.begin(), ax.values.end(), cases[k].values[0]) -
+                         ax.values.begin());
   };
   for (const auto& [g, ks] : groups) {
     Curve mean, max;
@@ -246,8 +266,8 @@ int cmd_sweep(int argc, char** argv) {
     const analysis::LinearFit fit = analysis::linear_fit(mean.x, mean.y);
     if (numeric && fit.valid && fit.n >= 3) {
       Curve line;
-      line.name = "fit " + fmt(fit.intercept, 4) + " + " + fmt(fit.slope, 4) + " * " + ax.key + " kN (R^2 = " +
-                  fmt(fit.r2, 3) + ")" + suffix;
+      line.name = "fit " + fmt(fit.intercept, 4) + " + " + fmt(fit.slope, 4) + " * " + ax.key +
+                  " kN (R^2 = " + fmt(fit.r2, 3) + ")" + suffix;
       line.color = rgb(90, 90, 90);
       line.thickness = 1.0f;
       double lo = INFINITY, hi = -INFINITY;
@@ -264,7 +284,8 @@ int cmd_sweep(int argc, char** argv) {
     const std::vector<size_t>& ks = groups.begin()->second;
     Curve lq, rk;
     lq.name = "Lindqvist (sigma_f " + fmt(ra.flexural_strength_pa / 1e6, 3) + " MPa, E " +
-              fmt(ra.youngs_modulus_pa / 1e9, 3) + " GPa, mu = wall.friction " + mu_note + ", phi = alpha = 30 deg)";
+              fmt(ra.youngs_modulus_pa / 1e9, 3) + " GPa, mu = wall.friction " + mu_note +
+              ", phi = alpha = 30 deg)";
     rk.name = "Riska et al. 1997 (same hull, phi = 30 deg)";
     lq.color = rgb(214, 39, 40);
     rk.color = rgb(44, 160, 44);
@@ -316,60 +337,88 @@ int cmd_sweep(int argc, char** argv) {
   for (const auto& s : ro.common_sets) md << " --set " << s;
   if (ro.jobs > 1) md << " --jobs " << ro.jobs;
   md << " --out " << out << "`\n\n";
-  md << cases.size() << " case(s), " << cases.size() - static_cast<size_t>(failed) << " complete, " << failed
-     << " not. Each case folder `case-NNN` holds the output of its `icedem run` and its log `run.log`;\n"
-        "`case.json` records the scene and the --set list it was run with (a restarted sweep skips a\n"
+  md << cases.size() << " case(s), " << cases.size() - static_cast<size_t>(failed) << " complete, "
+     << failed
+     << " not. Each case folder `case-NNN` holds the output of its `icedem run` and its log "
+        "`run.log`;\n"
+        "`case.json` records the scene and the --set list it was run with (a restarted sweep skips "
+        "a\n"
         "case only when this matches and its summary.json says complete).\n\n";
   md << "## sweep.csv\n\n"
-        "- the varied keys, `status` and `exit_code` of the case's `icedem run` (`skipped`: kept from an earlier run);\n"
-        "- `mean_resistance_N`, `max_resistance_N`, `std_resistance_N`: over the steady stage (`steady_t0_s` ..\n"
-        "  `steady_t1_s`, planned by `icedem run` from the stem position; blank when the run has no steady stage);\n"
-        "- `bonds_broken` at the end, `wall_seconds` of the run; `particles`, `layers` and `particle_diameter_m`\n"
-        "  the lattice actually used (ice.particle_diameter is adjusted so whole layers fill the thickness, so\n"
+        "- the varied keys, `status` and `exit_code` of the case's `icedem run` (`skipped`: kept "
+        "from an earlier run);\n"
+        "- `mean_resistance_N`, `max_resistance_N`, `std_resistance_N`: over the steady stage "
+        "(`steady_t0_s` ..\n"
+        "  `steady_t1_s`, planned by `icedem run` from the stem position; blank when the run has "
+        "no steady stage);\n"
+        "- `bonds_broken` at the end, `wall_seconds` of the run; `particles`, `layers` and "
+        "`particle_diameter_m`\n"
+        "  the lattice actually used (ice.particle_diameter is adjusted so whole layers fill the "
+        "thickness, so\n"
         "  a sweep over ice.thickness also changes these);\n"
         "- `lindqvist_N`, `riska_N`: the reference resistances for the case's own parameters, and\n"
         "  `dem_over_lindqvist`, `dem_over_riska`: DEM mean over them.\n\n";
   md << "## Trend\n\n";
   if (fits.empty()) {
-    md << "No straight-line fit: it needs a numeric first key and three or more complete cases.\n\n";
+    md << "No straight-line fit: it needs a numeric first key and three or more complete "
+          "cases.\n\n";
   } else {
-    md << "Least-squares line through the DEM means against `" << ax.key << "` (kN; `+-` of the slope is its\n"
-          "standard error from the scatter about the line):\n\n| other keys | intercept (kN) | slope (kN per "
-       << (unit.empty() || unit == "-" ? "unit" : unit) << ") | +- | R^2 | cases |\n|---|---|---|---|---|---|\n";
+    md << "Least-squares line through the DEM means against `" << ax.key
+       << "` (kN; `+-` of the slope is its\n"
+          "standard error from the scatter about the line):\n\n| other keys | intercept (kN) | "
+          "slope (kN per "
+       << (unit.empty() || unit == "-" ? "unit" : unit)
+       << ") | +- | R^2 | cases |\n|---|---|---|---|---|---|\n";
     for (const auto& [g, f] : fits)
-      md << "| " << (g.empty() ? "-" : g) << " | " << fmt(f.intercept, 4) << " | " << fmt(f.slope, 4) << " | "
-         << fmt(f.slope_stderr, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " |\n";
-    md << "\nEach mean's own uncertainty is `mean_resistance_stderr_N` in sweep.csv: batch means over five\n"
-          "equal parts of the steady stage (valid when a part is longer than the time to break one piece).\n\n";
+      md << "| " << (g.empty() ? "-" : g) << " | " << fmt(f.intercept, 4) << " | "
+         << fmt(f.slope, 4) << " | " << fmt(f.slope_stderr, 3) << " | " << fmt(f.r2, 3) << " | "
+         << f.n << " |\n";
+    md << "\nEach mean's own uncertainty is `mean_resistance_stderr_N` in sweep.csv: batch means "
+          "over five\n"
+          "equal parts of the steady stage (valid when a part is longer than the time to break one "
+          "piece).\n\n";
   }
   md << "## What the reference curves assume\n\n"
         "- Hull dimensions from the hull mesh, cut at the water line z = ship.draft (the frame of\n"
-        "  `icedem hull`: origin at the keel): waterline length L = x_max - x_min, beam B = 2 max|y|,\n"
-        "  bow length L_bow = stem to where |y| first reaches 99% of B/2, L_par = L - L_bow, T = ship.draft.\n"
-        "  For this sweep: " << hull_note << ".\n"
-        "- Stem angle phi and entrance half-angle alpha from the OBJ header written by `icedem hull`,\n"
-        "  else 30/30 deg (validation.md: no hull angles are published; the default hull uses 30/30).\n"
-        "- Lindqvist: sigma_f = " << fmt(ra.flexural_strength_pa, 4) << " Pa, E = " << fmt(ra.youngs_modulus_pa, 4)
+        "  `icedem hull`: origin at the keel): waterline length L = x_max - x_min, beam B = 2 "
+        "max|y|,\n"
+        "  bow length L_bow = stem to where |y| first reaches 99% of B/2, L_par = L - L_bow, T = "
+        "ship.draft.\n"
+        "  For this sweep: "
+     << hull_note
+     << ".\n"
+        "- Stem angle phi and entrance half-angle alpha from the OBJ header written by `icedem "
+        "hull`,\n"
+        "  else 30/30 deg (validation.md: no hull angles are published; the default hull uses "
+        "30/30).\n"
+        "- Lindqvist: sigma_f = "
+     << fmt(ra.flexural_strength_pa, 4) << " Pa, E = " << fmt(ra.youngs_modulus_pa, 4)
      << " Pa, nu = 0.3, mu = wall.friction (" << mu_note
      << "), rho_i = ice.density, rho_w = water.density, g = run.gravity, v = ship.speed.\n"
-        "  These are the usual constants of real sea ice, not the DEM sheet's: the DEM sheet's strength and\n"
-        "  stiffness follow from the bond parameters and are not calibrated to them, so the ratio is a\n"
+        "  These are the usual constants of real sea ice, not the DEM sheet's: the DEM sheet's "
+        "strength and\n"
+        "  stiffness follow from the bond parameters and are not calibrated to them, so the ratio "
+        "is a\n"
         "  comparison, not a validation.\n"
-        "- Riska et al. (1997): the same L, B, T, L_bow, L_par and phi; a regression on Baltic merchant\n"
+        "- Riska et al. (1997): the same L, B, T, L_bow, L_par and phi; a regression on Baltic "
+        "merchant\n"
         "  ships, a second independent estimate.\n\n";
   md << "## sweep.png\n\n"
-     << (have_png ? "Mean (bold) and max (thin) DEM resistance over the steady stage against `" + ax.key +
-                        "`, with the two reference curves for the first combination of the other keys.\n"
-                  : "Not drawn: " + (plots_available() ? perr : plots_unavailable_reason()) + "\n");
+     << (have_png
+             ? "Mean (bold) and max (thin) DEM resistance over the steady stage against `" +
+                   ax.key +
+                   "`, with the two reference curves for the first combination of the other keys.\n"
+             : "Not drawn: " + (plots_available() ? perr : plots_unavailable_reason()) + "\n");
   try {
     write_file_atomic((fs::path(out) / "README.md").string(), md.str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem sweep: %s\n", e.what());
   }
   for (const auto& [g, f] : fits)
-    std::printf("\nfit%s: mean resistance = %.4g + %.4g x %s kN (slope +- %.3g, R^2 = %.3f, %d cases)\n",
-                g.empty() ? "" : (" (" + g + ")").c_str(), f.intercept, f.slope, ax.key.c_str(), f.slope_stderr, f.r2,
-                f.n);
+    std::printf(
+        "\nfit%s: mean resistance = %.4g + %.4g x %s kN (slope +- %.3g, R^2 = %.3f, %d cases)\n",
+        g.empty() ? "" : (" (" + g + ")").c_str(), f.intercept, f.slope, ax.key.c_str(),
+        f.slope_stderr, f.r2, f.n);
   std::printf("\nicedem sweep: %s%s and README.md in %s; %d of %zu case(s) failed\n", "sweep.csv",
               have_png ? ", sweep.png" : "", out.c_str(), failed, cases.size());
   return failed ? kExitFailed : kExitOk;

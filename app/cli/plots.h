@@ -15,12 +15,12 @@ class Simulation;
 namespace icedem::cli {
 
 struct Curve {
-  std::string name;            // legend entry
-  std::vector<double> x, y;    // same length; NaN breaks the line
-  uint32_t color = 0;          // 0xAABBGGRR (IM_COL32 order); 0 = next of the palette
-  bool points = false;         // a dot at every point
-  bool line = true;            // join the points
-  float thickness = 1.5f;      // px
+  std::string name;          // legend entry
+  std::vector<double> x, y;  // same length; NaN breaks the line
+  uint32_t color = 0;        // 0xAABBGGRR (IM_COL32 order); 0 = next of the palette
+  bool points = false;       // a dot at every point
+  bool line = true;          // join the points
+  float thickness = 1.5f;    // px
 };
 
 struct VLine {
@@ -60,14 +60,15 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
 // hull_loads.csv), as a w x h PNG of two halves: the bow from port (left) and from
 // starboard (right). False and *error in a headless build or when the mesh cannot be read
 // or does not have pressure_pa.size() triangles.
-bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
-                          const std::string& path, int w, int h, std::string* error);
+bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa,
+                          const std::string& title, const std::string& path, int w, int h,
+                          std::string* error);
 
 // Draws a simulation's current state (the laboratory's failed specimen) through the one
 // renderer, coloured by bond damage, broken bonds flashing, framed by the named view (see
 // `icedem render --view`), with `title` written on it, as a w x h PNG. False and *error in a
 // headless build or on a context or write failure.
-bool render_state_png(Simulation& sim, const std::string& view, const std::string& title, const std::string& path,
-                      int w, int h, std::string* error);
+bool render_state_png(Simulation& sim, const std::string& view, const std::string& title,
+                      const std::string& path, int w, int h, std::string* error);
 
 }  // namespace icedem::cli

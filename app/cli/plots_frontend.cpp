@@ -6,19 +6,23 @@
 #include <memory>
 
 #include "cli/plots.h"
-#include "geometry/mesh.h"
-#include "render/image.h"
-#include "scene/scene.h"
 #include "cli/run_setup.h"
+#include "geometry/mesh.h"
 #include "render/camera.h"
+#include "render/image.h"
 #include "render/offscreen.h"
 #include "render/overlay.h"
 #include "render/plot.h"
+#include "scene/scene.h"
 
 namespace icedem::cli {
 
-bool plots_available() { return true; }
-std::string plots_unavailable_reason() { return ""; }
+bool plots_available() {
+  return true;
+}
+std::string plots_unavailable_reason() {
+  return "";
+}
 
 bool write_chart_png(const Chart& c, const std::string& path, int w, int h, std::string* error) {
   render::PlotSpec s;
@@ -114,8 +118,8 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
   return true;
 }
 
-bool render_state_png(Simulation& sim, const std::string& view, const std::string& title, const std::string& path,
-                      int w, int h, std::string* error) {
+bool render_state_png(Simulation& sim, const std::string& view, const std::string& title,
+                      const std::string& path, int w, int h, std::string* error) {
   if (!render::is_view_name(view)) {
     *error = "unknown view '" + view + "'; valid views: " + render::view_names_joined();
     return false;
@@ -138,8 +142,9 @@ bool render_state_png(Simulation& sim, const std::string& view, const std::strin
   return canvas->end_png(path, error);
 }
 
-bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa, const std::string& title,
-                          const std::string& path, int w, int h, std::string* error) {
+bool render_hull_load_map(const std::string& scene, const std::vector<double>& pressure_pa,
+                          const std::string& title, const std::string& path, int w, int h,
+                          std::string* error) {
   TriMesh mesh;
   Params p;
   try {
@@ -150,8 +155,8 @@ bool render_hull_load_map(const std::string& scene, const std::vector<double>& p
     return false;
   }
   if (static_cast<size_t>(mesh.size()) != pressure_pa.size()) {
-    *error = hull_path(p) + " has " + std::to_string(mesh.size()) + " triangles but the loads are for " +
-             std::to_string(pressure_pa.size());
+    *error = hull_path(p) + " has " + std::to_string(mesh.size()) +
+             " triangles but the loads are for " + std::to_string(pressure_pa.size());
     return false;
   }
   // The hull at rest: keel at water.level - draft, heading +x, so the ship frame's water line
@@ -159,7 +164,8 @@ bool render_hull_load_map(const std::string& scene, const std::vector<double>& p
   const Vec3 origin{0, 0, p.water.level - p.ship.draft};
   std::vector<Vec3> corners(3 * static_cast<size_t>(mesh.size()));
   for (int t = 0; t < mesh.size(); ++t)
-    for (int c = 0; c < 3; ++c) corners[3 * static_cast<size_t>(t) + c] = mesh.vertices[mesh.tris[t][c]] + origin;
+    for (int c = 0; c < 3; ++c)
+      corners[3 * static_cast<size_t>(t) + c] = mesh.vertices[mesh.tris[t][c]] + origin;
   StateView v;
   v.n_triangles = mesh.size();
   v.hull_vertices = corners.data();
@@ -175,14 +181,16 @@ bool render_hull_load_map(const std::string& scene, const std::vector<double>& p
     if (q > 0) loaded.push_back(q), pmax = std::max(pmax, q);
   double scale = pmax;
   if (loaded.size() >= 10) {
-    std::nth_element(loaded.begin(), loaded.begin() + std::ptrdiff_t(0.9 * double(loaded.size())), loaded.end());
+    std::nth_element(loaded.begin(), loaded.begin() + std::ptrdiff_t(0.9 * double(loaded.size())),
+                     loaded.end());
     scale = loaded[size_t(0.9 * double(loaded.size()))];
   }
   render::RenderOptions opt;
   opt.show_water = false;
   opt.pressure_max = scale > 0 ? scale : 1;
   char note[160];
-  std::snprintf(note, sizeof note, "colour top: 90th percentile of loaded triangles, %.3g kPa (largest %.3g kPa)",
+  std::snprintf(note, sizeof note,
+                "colour top: 90th percentile of loaded triangles, %.3g kPa (largest %.3g kPa)",
                 scale / 1e3, pmax / 1e3);
   const int half = std::max(w / 2, 64);
   auto canvas = render::OffscreenCanvas::create(half, h, error);
@@ -205,11 +213,13 @@ bool render_hull_load_map(const std::string& scene, const std::vector<double>& p
     canvas->begin();
     canvas->draw_scene(v, cam, opt);
     render::draw_hull_map_overlay(canvas->overlay(), half, h, side == 0 ? title : note,
-                                  side == 0 ? "bow from port" : "bow from starboard", side == 1 ? scale : 0);
+                                  side == 0 ? "bow from port" : "bow from starboard",
+                                  side == 1 ? scale : 0);
     canvas->end(&rgba);
     for (int y = 0; y < h; ++y)
       std::copy_n(rgba.begin() + 4 * static_cast<std::ptrdiff_t>(y) * half, 4 * half,
-                  both.begin() + 4 * (static_cast<std::ptrdiff_t>(y) * 2 * half + static_cast<std::ptrdiff_t>(side) * half));
+                  both.begin() + 4 * (static_cast<std::ptrdiff_t>(y) * 2 * half +
+                                      static_cast<std::ptrdiff_t>(side) * half));
   }
   return render::write_png(path, 2 * half, h, both, error);
 }

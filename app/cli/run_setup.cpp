@@ -16,7 +16,8 @@ std::unique_ptr<RunSetup> make_run_setup(const Params& params) {
       throw SetupError("key '" + e.key + "': " + e.what());
     }
     // Refuse a scene that cannot fit before anything is allocated.
-    if (const std::string m = check_memory(s->params, available_memory_bytes()); !m.empty()) throw SetupError(m);
+    if (const std::string m = check_memory(s->params, available_memory_bytes()); !m.empty())
+      throw SetupError(m);
     if (s->params.ship.enabled) s->hull = load_mesh(hull_path(s->params));
     s->sim = std::make_unique<Simulation>(s->params, s->params.ship.enabled ? &s->hull : nullptr);
   } catch (const SceneError& e) {
@@ -29,7 +30,8 @@ std::unique_ptr<RunSetup> make_run_setup(const Params& params) {
   return s;
 }
 
-Params material_params(const std::string& scene, const std::vector<std::string>& overrides, MaterialDerivation* m) {
+Params material_params(const std::string& scene, const std::vector<std::string>& overrides,
+                       MaterialDerivation* m) {
   try {
     Params p = load_scene(scene, overrides);
     *m = derive_material(p);
@@ -41,7 +43,8 @@ Params material_params(const std::string& scene, const std::vector<std::string>&
   }
 }
 
-std::unique_ptr<RunSetup> make_run_setup(const std::string& scene, const std::vector<std::string>& overrides) {
+std::unique_ptr<RunSetup> make_run_setup(const std::string& scene,
+                                         const std::vector<std::string>& overrides) {
   Params p;
   try {
     p = load_scene(scene, overrides);

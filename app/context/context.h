@@ -48,8 +48,7 @@ class Window {
  public:
   // Opens a window with a 3.3 core context, made current, vsync on. Returns null and sets
   // *error when GLFW cannot start (no DISPLAY) or the context cannot be made.
-  static std::unique_ptr<Window> create(const std::string& title, int w, int h,
-                                        std::string* error);
+  static std::unique_ptr<Window> create(const std::string& title, int w, int h, std::string* error);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;

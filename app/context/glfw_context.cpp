@@ -13,11 +13,12 @@ std::string g_glfw_error;
 void on_glfw_error(int code, const char* what) {
   g_glfw_error = "GLFW error " + std::to_string(code) + ": " + what;
 }
-GlProc glfw_proc(const char* name) { return glfwGetProcAddress(name); }
+GlProc glfw_proc(const char* name) {
+  return glfwGetProcAddress(name);
+}
 }  // namespace
 
-std::unique_ptr<Window> Window::create(const std::string& title, int w, int h,
-                                       std::string* error) {
+std::unique_ptr<Window> Window::create(const std::string& title, int w, int h, std::string* error) {
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) {
     if (error) *error = "cannot start GLFW (no DISPLAY? try xvfb-run): " + g_glfw_error;
@@ -47,12 +48,26 @@ Window::~Window() {
   glfwTerminate();
 }
 
-void Window::make_current() { glfwMakeContextCurrent(win_); }
-GetProcFn Window::get_proc() const { return &glfw_proc; }
-bool Window::should_close() const { return glfwWindowShouldClose(win_) != 0; }
-void Window::swap() { glfwSwapBuffers(win_); }
-void Window::poll() { glfwPollEvents(); }
-void Window::wait_events(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
-void Window::framebuffer_size(int* w, int* h) const { glfwGetFramebufferSize(win_, w, h); }
+void Window::make_current() {
+  glfwMakeContextCurrent(win_);
+}
+GetProcFn Window::get_proc() const {
+  return &glfw_proc;
+}
+bool Window::should_close() const {
+  return glfwWindowShouldClose(win_) != 0;
+}
+void Window::swap() {
+  glfwSwapBuffers(win_);
+}
+void Window::poll() {
+  glfwPollEvents();
+}
+void Window::wait_events(double timeout_s) {
+  glfwWaitEventsTimeout(timeout_s);
+}
+void Window::framebuffer_size(int* w, int* h) const {
+  glfwGetFramebufferSize(win_, w, h);
+}
 
 }  // namespace icedem::context

@@ -11,15 +11,24 @@ namespace icedem::context {
 namespace {
 constexpr int kFallbackMax = 16384;
 
-GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+GlProc osmesa_proc(const char* name) {
+  return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+}
 
 OSMesaContext new_context() {
-  const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,  OSMESA_DEPTH_BITS,
-                         24,                   OSMESA_STENCIL_BITS,
-                         8,                    OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,  OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,                    OSMESA_CONTEXT_MINOR_VERSION,
-                         3,                    0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         8,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
   return OSMesaCreateContextAttribs(attribs, nullptr);
 }
 }  // namespace
@@ -84,6 +93,8 @@ bool Offscreen::make_current() {
   return OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, w_, h_) != 0;
 }
 
-GetProcFn Offscreen::get_proc() const { return &osmesa_proc; }
+GetProcFn Offscreen::get_proc() const {
+  return &osmesa_proc;
+}
 
 }  // namespace icedem::context

@@ -115,18 +115,20 @@ render::PlotSpec broken_plot(const gui::History& h) {
 }
 
 bool parse_size(const std::string& s, int* w, int* h) {
-  return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 16384 && *h <= 16384;
+  return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 16384 &&
+         *h <= 16384;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args("icedem-gui",
-                 "icedem-gui [SCENE] [--set KEY=VALUE]... [--view NAME] [--color FIELD]\n"
-                 "           [--size WxH] [--frames N --screenshot FILE]",
-                 "The interactive window: play, pause, step and reset the simulation of SCENE, change\n"
-                 "parameters, inspect particles. With --frames it runs N frames, writes --screenshot\n"
-                 "and exits (for tests and scripts). Needs a display (or xvfb-run).");
+  cli::Args args(
+      "icedem-gui",
+      "icedem-gui [SCENE] [--set KEY=VALUE]... [--view NAME] [--color FIELD]\n"
+      "           [--size WxH] [--frames N --screenshot FILE]",
+      "The interactive window: play, pause, step and reset the simulation of SCENE, change\n"
+      "parameters, inspect particles. With --frames it runs N frames, writes --screenshot\n"
+      "and exits (for tests and scripts). Needs a display (or xvfb-run).");
   args.positional("SCENE", "scene file (TOML); default assets/scenes/quick.toml", true);
   args.option("set", "KEY=VALUE", "", "override a scene key", true);
   args.option("view", "NAME", "overview", "camera: " + render::view_names_joined());
@@ -139,8 +141,10 @@ int main(int argc, char** argv) {
   args.option("select", "N", "-1", "start with particle N picked (its panel open)");
   args.flag("show-help", "start with the colour legend open");
   args.option("script", "ACTIONS", "",
-              "scripted: run these ';'-separated actions, one a frame, logging the state after each, then exit; "
-              "actions: " + gui::script_verbs());
+              "scripted: run these ';'-separated actions, one a frame, logging the state after "
+              "each, then exit; "
+              "actions: " +
+                  gui::script_verbs());
   std::string scene_path, view_name;
   Params params;
   render::RenderOptions opt;
@@ -150,11 +154,12 @@ int main(int argc, char** argv) {
   try {
     if (!args.parse(argc - 1, argv + 1)) return cli::kExitOk;
     scene_path = args.get("SCENE");
-    if (scene_path.empty()) scene_path = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
+    if (scene_path.empty())
+      scene_path = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
     view_name = args.get("view");
     if (!render::is_view_name(view_name))
-      throw cli::ArgError("icedem-gui: unknown view '" + view_name + "'; valid views: " +
-                          render::view_names_joined());
+      throw cli::ArgError("icedem-gui: unknown view '" + view_name +
+                          "'; valid views: " + render::view_names_joined());
     if (!render::parse_field(args.get("color"), &opt.field))
       throw cli::ArgError("icedem-gui: unknown --color '" + args.get("color") + "'");
     if (!parse_size(args.get("size"), &win_w, &win_h))
@@ -185,7 +190,8 @@ int main(int argc, char** argv) {
   int wait_frames = 0;
 
   std::string err;
-  auto window = context::Window::create("IceDEM - " + fs::path(scene_path).stem().string(), win_w, win_h, &err);
+  auto window = context::Window::create("IceDEM - " + fs::path(scene_path).stem().string(), win_w,
+                                        win_h, &err);
   if (!window) {
     std::fprintf(stderr, "icedem-gui: %s\n", err.c_str());
     return cli::kExitFailed;
@@ -220,7 +226,8 @@ int main(int argc, char** argv) {
   const auto scenes = list_scenes(fs::path(scene_path).parent_path().string());
   std::map<std::string, double> edits;  // knob values being edited
   int edits_generation = -1;
-  bool show_help = args.has("show-help"), show_plots = true, show_force[4] = {true, false, false, false};
+  bool show_help = args.has("show-help"), show_plots = true,
+       show_force[4] = {true, false, false, false};
   float mean_window = 1.0f;
   std::string message;  // last screenshot / error line
   int frame = 0, counted = 0;
@@ -267,7 +274,8 @@ int main(int argc, char** argv) {
     if (scripted) {
       window->poll();
     } else {
-      const double left = 1.0 / 30.0 - std::chrono::duration<double>(Clock::now() - frame_start).count();
+      const double left =
+          1.0 / 30.0 - std::chrono::duration<double>(Clock::now() - frame_start).count();
       if (left > 0) window->wait_events(left);
       window->poll();
     }
@@ -298,8 +306,10 @@ int main(int argc, char** argv) {
 
     // Camera: left-drag orbit, right/middle-drag pan, wheel zoom, click picks a particle.
     if (!io.WantCaptureMouse) {
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3.0f)) cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 1.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 1.0f))
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3.0f))
+        cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 1.0f) ||
+          ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 1.0f))
         cam.pan(io.MouseDelta.x * sx, io.MouseDelta.y * sx, fb_h);
       if (io.MouseWheel != 0) cam.zoom(io.MouseWheel);
       if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
@@ -318,7 +328,8 @@ int main(int argc, char** argv) {
       if (ImGui::IsKeyPressed(GLFW_KEY_R)) runner.reset();
       if (ImGui::IsKeyPressed(GLFW_KEY_H)) show_help = !show_help;
       for (int k = 0; k < 5; ++k)
-        if (ImGui::IsKeyPressed(GLFW_KEY_1 + k)) set_view(render::view_names()[size_t(k)], v, fb_w, fb_h);
+        if (ImGui::IsKeyPressed(GLFW_KEY_1 + k))
+          set_view(render::view_names()[size_t(k)], v, fb_w, fb_h);
     }
 
     // Scripted actions: one a frame once the first snapshot is drawn; `wait N` idles N frames.
@@ -365,8 +376,9 @@ int main(int argc, char** argv) {
             failed = e.what();
           }
         } else if (a.verb == "scene") {
-          const auto it = std::find_if(scenes.begin(), scenes.end(),
-                                       [&](const std::string& f) { return fs::path(f).filename() == a.arg; });
+          const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const std::string& f) {
+            return fs::path(f).filename() == a.arg;
+          });
           if (it == scenes.end())
             failed = "no scene named " + a.arg + " in the scene list";
           else if (!open_scene(*it))
@@ -395,15 +407,19 @@ int main(int argc, char** argv) {
           wait_frames = std::atoi(a.arg.c_str()) - 1;
         }
         std::fprintf(stderr,
-                     "icedem-gui: script %zu '%s%s%s': t = %.6f s, steps %lld, %s, speed %.3g, particles %d, bonds "
-                     "broken %d, view %s, colour %s, selected %d, help %s, scene %s, camera yaw %.5f pitch %.5f "
+                     "icedem-gui: script %zu '%s%s%s': t = %.6f s, steps %lld, %s, speed %.3g, "
+                     "particles %d, bonds "
+                     "broken %d, view %s, colour %s, selected %d, help %s, scene %s, camera yaw "
+                     "%.5f pitch %.5f "
                      "distance %.6g target (%.5f, %.5f, %.5f) fb %dx%d%s%s%s%s\n",
-                     next_action, a.verb.c_str(), a.arg.empty() ? "" : " ", a.arg.c_str(), st.time, st.steps,
-                     st.playing ? "playing" : "paused", double(speed_f), st.particles, st.bonds_broken,
-                     view_name.c_str(), render::field_name(opt.field), opt.selected, show_help ? "on" : "off",
-                     fs::path(scene_path).filename().c_str(), cam.yaw, cam.pitch, cam.distance, cam.target.x,
-                     cam.target.y, cam.target.z, fb_w, fb_h, st.diverged ? "; diverged: " : "",
-                     st.diverged ? st.why.c_str() : "", failed.empty() ? "" : "; FAILED: ", failed.c_str());
+                     next_action, a.verb.c_str(), a.arg.empty() ? "" : " ", a.arg.c_str(), st.time,
+                     st.steps, st.playing ? "playing" : "paused", double(speed_f), st.particles,
+                     st.bonds_broken, view_name.c_str(), render::field_name(opt.field),
+                     opt.selected, show_help ? "on" : "off",
+                     fs::path(scene_path).filename().c_str(), cam.yaw, cam.pitch, cam.distance,
+                     cam.target.x, cam.target.y, cam.target.z, fb_w, fb_h,
+                     st.diverged ? "; diverged: " : "", st.diverged ? st.why.c_str() : "",
+                     failed.empty() ? "" : "; FAILED: ", failed.c_str());
         if (!failed.empty()) script_failed = true;
       }
       script_done = next_action >= script.size() && wait_frames == 0;
@@ -416,7 +432,8 @@ int main(int argc, char** argv) {
     ImGui::Text("%s", fs::path(scene_path).filename().c_str());
     if (st.building) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "building the simulation...");
     ImGui::Text("t = %.3f / %.1f s   dt = %.2g s", st.time, st.duration, st.dt);
-    ImGui::Text("%d particles, %d / %d bonds broken", st.particles, st.bonds_broken, st.bonds_total);
+    ImGui::Text("%d particles, %d / %d bonds broken", st.particles, st.bonds_broken,
+                st.bonds_total);
     ImGui::Text("speed %.3gx real time%s", st.rate, st.lagging ? " (cannot keep up)" : "");
     if (ImGui::Button(st.playing ? "Pause (space)" : "Play (space)")) runner.play(!st.playing);
     ImGui::SameLine();
@@ -425,10 +442,12 @@ int main(int argc, char** argv) {
     if (ImGui::Button("+0.1 s")) runner.advance(0.1);
     ImGui::SameLine();
     if (ImGui::Button("Reset (R)")) runner.reset();
-    if (ImGui::SliderFloat("sim s / wall s", &speed_f, 0.001f, 10.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
+    if (ImGui::SliderFloat("sim s / wall s", &speed_f, 0.001f, 10.0f, "%.3g",
+                           ImGuiSliderFlags_Logarithmic))
       runner.set_speed(speed_f);
     if (st.finished) ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "run.duration reached");
-    if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "refused: %s", st.error.c_str());
+    if (!st.error.empty())
+      ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "refused: %s", st.error.c_str());
 
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
       for (size_t k = 0; k < render::view_names().size(); ++k) {
@@ -437,7 +456,8 @@ int main(int argc, char** argv) {
         if (ImGui::Button(n.c_str())) set_view(n, v, fb_w, fb_h);
       }
       const char* fields[] = {"damage", "broken", "speed", "height", "stress"};
-      if (ImGui::Combo("colour", &field_index, fields, 5)) opt.field = render::all_fields()[size_t(field_index)];
+      if (ImGui::Combo("colour", &field_index, fields, 5))
+        opt.field = render::all_fields()[size_t(field_index)];
       const char* bonds[] = {"none", "damaged", "all"};
       if (ImGui::Combo("bonds", &bond_mode, bonds, 3)) opt.bonds = render::BondMode(bond_mode);
       ImGui::SliderFloat("sphere size", &opt.sphere_scale, 0.2f, 1.0f);
@@ -457,8 +477,8 @@ int main(int argc, char** argv) {
       for (const Knob& k : kKnobs) {
         double& val = edits[k.key];
         const std::string label = std::string(k.label) + (k.new_cover ? " *" : "");
-        ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &val, &k.lo, &k.hi, k.log ? "%.3g" : "%.3f",
-                            k.log ? ImGuiSliderFlags_Logarithmic : 0);
+        ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &val, &k.lo, &k.hi,
+                            k.log ? "%.3g" : "%.3f", k.log ? ImGuiSliderFlags_Logarithmic : 0);
       }
       if (ImGui::Button("Apply and rebuild")) {
         Params p = st.params;
@@ -466,7 +486,8 @@ int main(int argc, char** argv) {
           for (const Knob& k : kKnobs) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "%s=%.6g", k.key, edits[k.key]);
-            if (std::abs(edits[k.key] - key_number(p, k.key)) > 1e-12 * std::max(1.0, std::abs(edits[k.key])))
+            if (std::abs(edits[k.key] - key_number(p, k.key)) >
+                1e-12 * std::max(1.0, std::abs(edits[k.key])))
               apply_override(p, buf);
           }
           rebuild(p);
@@ -487,9 +508,11 @@ int main(int argc, char** argv) {
 
     // A divergence stops the run and says why.
     if (st.diverged) {
-      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, 60), ImGuiCond_Always, ImVec2(0.5f, 0));
+      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, 60), ImGuiCond_Always,
+                              ImVec2(0.5f, 0));
       ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(120, 20, 20, 235));
-      ImGui::Begin("The run diverged", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+      ImGui::Begin("The run diverged", nullptr,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
       ImGui::Text("at t = %.4f s: %s", st.time, st.why.c_str());
       ImGui::Text("Stopped. Reset, or lower run.dt_safety / change parameters and rebuild.");
       if (ImGui::Button("Reset")) runner.reset();
@@ -500,7 +523,8 @@ int main(int argc, char** argv) {
     // The picked particle: its state and its bonds.
     if (opt.selected >= 0 && opt.selected < v.n_particles) {
       const int p = opt.selected;
-      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 360, io.DisplaySize.y * 0.42f), ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 360, io.DisplaySize.y * 0.42f),
+                              ImGuiCond_FirstUseEver);
       ImGui::SetNextWindowSize(ImVec2(350, 260), ImGuiCond_FirstUseEver);
       bool open = true;
       ImGui::Begin("Particle", &open);
@@ -541,7 +565,8 @@ int main(int argc, char** argv) {
 
     // Live force plots.
     if (show_plots) {
-      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.28f, io.DisplaySize.y - 250), ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.28f, io.DisplaySize.y - 250),
+                              ImGuiCond_FirstUseEver);
       ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.70f, 240), ImGuiCond_FirstUseEver);
       ImGui::SetNextWindowBgAlpha(0.85f);
       ImGui::Begin("Forces", &show_plots);
@@ -554,11 +579,13 @@ int main(int argc, char** argv) {
       ImGui::Checkbox("fz", &show_force[3]);
       ImGui::SameLine();
       ImGui::SetNextItemWidth(120);
-      ImGui::SliderFloat("mean (s)", &mean_window, 0.05f, 10.0f, "%.2g", ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("mean (s)", &mean_window, 0.05f, 10.0f, "%.2g",
+                         ImGuiSliderFlags_Logarithmic);
       const ImVec2 p0 = ImGui::GetCursorScreenPos(), av = ImGui::GetContentRegionAvail();
       if (av.x > 100 && av.y > 60) {
         ImDrawList* dl = ImGui::GetWindowDrawList();
-        draw_plot(dl, p0.x, p0.y, p0.x + av.x * 0.66f, p0.y + av.y, force_plot(hist, show_force, mean_window));
+        draw_plot(dl, p0.x, p0.y, p0.x + av.x * 0.66f, p0.y + av.y,
+                  force_plot(hist, show_force, mean_window));
         draw_plot(dl, p0.x + av.x * 0.67f, p0.y, p0.x + av.x, p0.y + av.y, broken_plot(hist));
       }
       ImGui::Dummy(av);
@@ -566,7 +593,8 @@ int main(int argc, char** argv) {
     }
 
     if (show_help) {
-      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                              ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
       ImGui::Begin("What you see", &show_help, ImGuiWindowFlags_AlwaysAutoResize);
       for (const auto& l : render::help_lines()) ImGui::TextUnformatted(l.c_str());
       ImGui::Separator();
@@ -588,8 +616,8 @@ int main(int argc, char** argv) {
       ImDrawList* bg = ImGui::GetBackgroundDrawList();
       const float fs = ImGui::GetFontSize(), bar_h = std::min(0.3f * io.DisplaySize.y, 200.0f);
       const float bx = io.DisplaySize.x - 6.5f * fs - 16;
-      render::draw_colorbar(bg, bx, 16 + 1.4f * fs, 0.9f * fs, bar_h, info.colormap, info.range_lo, info.range_hi,
-                            render::field_name(opt.field));
+      render::draw_colorbar(bg, bx, 16 + 1.4f * fs, 0.9f * fs, bar_h, info.colormap, info.range_lo,
+                            info.range_hi, render::field_name(opt.field));
       if (info.pressure_max > 0)
         render::draw_colorbar(bg, bx, 16 + 1.4f * fs + bar_h + 2.8f * fs, 0.9f * fs, bar_h * 0.7f,
                               render::Colormap::kInferno, 0, info.pressure_max / 1e3, "hull kPa");
@@ -604,16 +632,19 @@ int main(int argc, char** argv) {
       std::vector<uint8_t> rgba;
       render::Renderer::read_pixels(fb_w, fb_h, &rgba);  // the back buffer, before the swap
       char name[96];
-      std::snprintf(name, sizeof name, "icedem-%s-t%.2f.png", fs::path(scene_path).stem().c_str(), v.time);
-      const std::string path =
-          !shot_request.empty() ? shot_request : last && !shot_path.empty() ? shot_path : std::string(name);
+      std::snprintf(name, sizeof name, "icedem-%s-t%.2f.png", fs::path(scene_path).stem().c_str(),
+                    v.time);
+      const std::string path = !shot_request.empty()        ? shot_request
+                               : last && !shot_path.empty() ? shot_path
+                                                            : std::string(name);
       if (render::write_png(path, fb_w, fb_h, rgba, &err))
         message = "saved " + path;
       else
         message = err;
       if (last) {
         const double wall = std::chrono::duration<double>(Clock::now() - t_first).count();
-        std::fprintf(stderr, "icedem-gui: %d frames in %.2f s (%.1f ms a frame), simulated %.4f s; %s\n",
+        std::fprintf(stderr,
+                     "icedem-gui: %d frames in %.2f s (%.1f ms a frame), simulated %.4f s; %s\n",
                      counted, wall, 1e3 * wall / std::max(1, counted), st.time, message.c_str());
       }
       if (last && message.rfind("saved", 0) != 0) return cli::kExitFailed;

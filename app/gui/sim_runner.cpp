@@ -11,7 +11,9 @@ namespace icedem::gui {
 
 using Clock = std::chrono::steady_clock;
 
-SimRunner::SimRunner(int threads) : threads_(threads) { thread_ = std::thread([this] { run(); }); }
+SimRunner::SimRunner(int threads) : threads_(threads) {
+  thread_ = std::thread([this] { run(); });
+}
 
 SimRunner::~SimRunner() {
   {
@@ -81,8 +83,8 @@ Status SimRunner::status() {
   Status s = status_;
   s.playing = playing_;
   // The runner thread's own test for work to do (run()), less playing: it ends by itself.
-  s.busy = pending_build_ ||
-           (status_.loaded && !status_.diverged && (steps_requested_ > 0 || advance_to_ > status_.time));
+  s.busy = pending_build_ || (status_.loaded && !status_.diverged &&
+                              (steps_requested_ > 0 || advance_to_ > status_.time));
   return s;
 }
 
@@ -134,7 +136,8 @@ void SimRunner::publish(bool force) {
 void SimRunner::record_bin() {
   const Simulation& sim = *setup_->sim;
   const HullLoad& l = sim.hull_load();
-  acc_r_ += l.resistance, acc_x_ += l.force_ship.x, acc_y_ += l.force_ship.y, acc_z_ += l.force_ship.z;
+  acc_r_ += l.resistance, acc_x_ += l.force_ship.x, acc_y_ += l.force_ship.y,
+      acc_z_ += l.force_ship.z;
   ++acc_n_;
   if (sim.time() < bin_end_ - 1e-12) return;
   const double inv = 1.0 / double(acc_n_);
@@ -162,7 +165,8 @@ void SimRunner::run() {
   for (;;) {
     std::unique_lock<std::mutex> lk(mu_);
     const bool can_run = status_.loaded && !status_.diverged;
-    const bool have_work = can_run && (playing_ || steps_requested_ > 0 || advance_to_ > status_.time);
+    const bool have_work =
+        can_run && (playing_ || steps_requested_ > 0 || advance_to_ > status_.time);
     if (!quit_ && !pending_build_ && !have_work) {
       cv_.wait(lk);
       sync_wall = Clock::now();
@@ -227,10 +231,12 @@ void SimRunner::run() {
     if (want_steps > 0) {
       while (done < want_steps && Clock::now() - chunk0 < budget) sim.step(), record_bin(), ++done;
     } else if (advance_to > sim.time()) {
-      while (sim.time() < advance_to - 1e-12 && Clock::now() - chunk0 < budget) sim.step(), record_bin();
+      while (sim.time() < advance_to - 1e-12 && Clock::now() - chunk0 < budget)
+        sim.step(), record_bin();
     } else if (playing) {
       // Real-time pacing (MuJoCo simulate): step while simulated time lags wall time.
-      const double target = sync_sim + speed * std::chrono::duration<double>(Clock::now() - sync_wall).count();
+      const double target =
+          sync_sim + speed * std::chrono::duration<double>(Clock::now() - sync_wall).count();
       while (sim.time() < target && Clock::now() - chunk0 < budget) sim.step(), record_bin();
       if (sim.time() < target - 0.1 * std::max(speed, 0.01)) {
         lagging = true;  // too slow for this speed: resynchronise instead of spiralling

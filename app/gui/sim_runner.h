@@ -27,15 +27,15 @@ struct History {
 struct Status {
   bool loaded = false, building = false, playing = false, finished = false;
   bool diverged = false;
-  std::string why;            // divergence reason
-  std::string error;          // last build error (bad parameters, missing hull)
+  std::string why;    // divergence reason
+  std::string error;  // last build error (bad parameters, missing hull)
   double time = 0, duration = 0, dt = 0;
-  double rate = 0;            // measured simulated seconds per wall second
-  bool lagging = false;       // cannot keep up with the requested speed
+  double rate = 0;       // measured simulated seconds per wall second
+  bool lagging = false;  // cannot keep up with the requested speed
   int particles = 0, bonds_total = 0, bonds_broken = 0;
   long long steps = 0;
-  bool busy = false;          // a build, or requested steps or advance, still to run
-  Params params;              // of the loaded simulation
+  bool busy = false;  // a build, or requested steps or advance, still to run
+  Params params;      // of the loaded simulation
 };
 
 class SimRunner {
@@ -46,12 +46,12 @@ class SimRunner {
   SimRunner(const SimRunner&) = delete;
   SimRunner& operator=(const SimRunner&) = delete;
 
-  void load(const Params& params);     // builds a new Simulation in the thread (paused)
-  void reset();                        // rebuilds from the loaded parameters
+  void load(const Params& params);  // builds a new Simulation in the thread (paused)
+  void reset();                     // rebuilds from the loaded parameters
   void play(bool on);
-  void step(int n = 1);                // n time steps, then pause
-  void advance(double seconds);        // run this much simulated time, then pause
-  void set_speed(double sim_per_wall); // simulated seconds per wall second while playing
+  void step(int n = 1);                 // n time steps, then pause
+  void advance(double seconds);         // run this much simulated time, then pause
+  void set_speed(double sim_per_wall);  // simulated seconds per wall second while playing
 
   Status status();
   // Swaps the newest snapshot into *out; false if nothing new since the last call.

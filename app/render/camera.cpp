@@ -25,9 +25,15 @@ Vec3 Camera::eye() const {
   const Vec3 off{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
   return target + off * distance;
 }
-Vec3 Camera::forward() const { return unit(target - eye()); }
-Vec3 Camera::right() const { return unit(cross(forward(), Vec3{0, 0, 1})); }
-Vec3 Camera::up() const { return cross(right(), forward()); }
+Vec3 Camera::forward() const {
+  return unit(target - eye());
+}
+Vec3 Camera::right() const {
+  return unit(cross(forward(), Vec3{0, 0, 1}));
+}
+Vec3 Camera::up() const {
+  return cross(right(), forward());
+}
 
 void Camera::orbit(double dx_px, double dy_px) {
   yaw -= dx_px * 0.008;
@@ -40,7 +46,9 @@ void Camera::pan(double dx_px, double dy_px, int height) {
   target += right() * (-dx_px * m) + up() * (dy_px * m);
 }
 
-void Camera::zoom(double steps) { distance = std::clamp(distance * std::pow(0.88, steps), 0.2, 1e5); }
+void Camera::zoom(double steps) {
+  distance = std::clamp(distance * std::pow(0.88, steps), 0.2, 1e5);
+}
 
 Mat4 Camera::view_matrix() const {
   const Vec3 e = eye(), f = forward(), r = right(), u = up();
@@ -66,7 +74,9 @@ Mat4 Camera::projection(double aspect, double scene_radius) const {
   return m;
 }
 
-double SceneBounds::radius() const { return 0.5 * norm(hi - lo); }
+double SceneBounds::radius() const {
+  return 0.5 * norm(hi - lo);
+}
 
 SceneBounds scene_bounds(const StateView& v) {
   SceneBounds b;
@@ -169,7 +179,7 @@ bool named_view(const std::string& name, const SceneBounds& b, double aspect, Ca
     c.distance = fit_distance(c, b.lo, b.hi, aspect);
   } else if (name == "bow") {
     const double len = b.has_hull ? b.hull_length : 20.0;
-    c.target = b.bow;  // the stem at the water line, where the ice fails
+    c.target = b.bow;        // the stem at the water line, where the ice fails
     c.yaw = heading + 1.15;  // abreast of the bow, a little ahead, on its port side
     c.pitch = 0.7;           // high enough to see over the ice into the crack at the stem
     c.distance = std::max(4.0, 0.45 * len);

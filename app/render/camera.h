@@ -13,16 +13,16 @@ namespace icedem::render {
 using Mat4 = std::array<float, 16>;  // column-major, as OpenGL takes it
 
 struct Camera {
-  Vec3 target;            // m, the point orbited and looked at
-  double yaw = 2.6;       // rad, direction from target to eye, 0 = +x, ccw from above
-  double pitch = 0.6;     // rad, elevation of the eye above the target's horizon
-  double distance = 50;   // m, eye to target
-  double fov_y = 0.7;     // rad, vertical field of view
+  Vec3 target;           // m, the point orbited and looked at
+  double yaw = 2.6;      // rad, direction from target to eye, 0 = +x, ccw from above
+  double pitch = 0.6;    // rad, elevation of the eye above the target's horizon
+  double distance = 50;  // m, eye to target
+  double fov_y = 0.7;    // rad, vertical field of view
 
   Vec3 eye() const;
-  Vec3 forward() const;   // unit, eye towards target
-  Vec3 right() const;     // unit, screen right
-  Vec3 up() const;        // unit, screen up
+  Vec3 forward() const;  // unit, eye towards target
+  Vec3 right() const;    // unit, screen right
+  Vec3 up() const;       // unit, screen up
 
   // Mouse interaction (pixels of drag, wheel steps). `height` is the viewport height.
   void orbit(double dx_px, double dy_px);
@@ -41,9 +41,9 @@ struct SceneBounds {
   Vec3 lo, hi;            // m, union
   Vec3 bow;               // m, most forward hull point, at the water level
   Vec3 ship_forward{1, 0, 0};
-  double hull_length = 0; // m, along ship_forward
-  double water_level = 0; // m
-  double radius() const;  // m, half the diagonal of the union box
+  double hull_length = 0;  // m, along ship_forward
+  double water_level = 0;  // m
+  double radius() const;   // m, half the diagonal of the union box
 };
 
 SceneBounds scene_bounds(const StateView& view);

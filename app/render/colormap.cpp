@@ -27,18 +27,28 @@ constexpr float kViridis[7][3] = {{0.2777273272234177f, 0.005407344544966578f, 0
                                   {6.228269936347081f, 14.17993336680509f, 56.69055260068105f},
                                   {4.776384997670288f, -13.74514537774601f, -65.35303263337234f},
                                   {-5.435455855934631f, 4.645852612178535f, 26.3124352495832f}};
-constexpr float kInferno[7][3] = {{0.0002189403691192265f, 0.001651004631001012f, -0.01948089843709184f},
-                                  {0.1065134194856116f, 0.5639564367884091f, 3.932712388889277f},
-                                  {11.60249308247187f, -3.972853965665698f, -15.9423941062914f},
-                                  {-41.70399613139459f, 17.43639888205313f, 44.35414519872813f},
-                                  {77.162935699427f, -33.40235894210092f, -81.80730925738993f},
-                                  {-71.31942824499214f, 32.62606426397723f, 73.20951985803202f},
-                                  {25.13112622477341f, -12.24266895238567f, -23.07032500287172f}};
+constexpr float kInferno[7][3] = {
+    {0.0002189403691192265f, 0.001651004631001012f, -0.01948089843709184f},
+    {0.1065134194856116f, 0.5639564367884091f, 3.932712388889277f},
+    {11.60249308247187f, -3.972853965665698f, -15.9423941062914f},
+    {-41.70399613139459f, 17.43639888205313f, 44.35414519872813f},
+    {77.162935699427f, -33.40235894210092f, -81.80730925738993f},
+    {-71.31942824499214f, 32.62606426397723f, 73.20951985803202f},
+    {25.13112622477341f, -12.24266895238567f, -23.07032500287172f}};
 
 Rgb turbo(float t) {
-  const float r = 0.13572138f + t * (4.61539260f + t * (-42.66032258f + t * (132.13108234f + t * (-152.94239396f + t * 59.28637943f))));
-  const float g = 0.09140261f + t * (2.19418839f + t * (4.84296658f + t * (-14.18503333f + t * (4.27729857f + t * 2.82956604f))));
-  const float b = 0.10667330f + t * (12.64194608f + t * (-60.58204836f + t * (110.36276771f + t * (-89.90310912f + t * 27.34824973f))));
+  const float r =
+      0.13572138f +
+      t * (4.61539260f +
+           t * (-42.66032258f + t * (132.13108234f + t * (-152.94239396f + t * 59.28637943f))));
+  const float g =
+      0.09140261f +
+      t * (2.19418839f +
+           t * (4.84296658f + t * (-14.18503333f + t * (4.27729857f + t * 2.82956604f))));
+  const float b =
+      0.10667330f +
+      t * (12.64194608f +
+           t * (-60.58204836f + t * (110.36276771f + t * (-89.90310912f + t * 27.34824973f))));
   return {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f)};
 }
 
@@ -76,22 +86,32 @@ Rgb colormap_sample(Colormap map, float t) {
   if (!(t >= 0.0f)) t = 0.0f;  // also catches NaN
   if (t > 1.0f) t = 1.0f;
   switch (map) {
-    case Colormap::kIce: return ice(t);
-    case Colormap::kViridis: return poly6(t, kViridis);
-    case Colormap::kInferno: return poly6(t, kInferno);
-    case Colormap::kTurbo: return turbo(t);
-    case Colormap::kCoolwarm: return coolwarm(t);
+    case Colormap::kIce:
+      return ice(t);
+    case Colormap::kViridis:
+      return poly6(t, kViridis);
+    case Colormap::kInferno:
+      return poly6(t, kInferno);
+    case Colormap::kTurbo:
+      return turbo(t);
+    case Colormap::kCoolwarm:
+      return coolwarm(t);
   }
   return {};
 }
 
 const char* colormap_name(Colormap map) {
   switch (map) {
-    case Colormap::kIce: return "ice";
-    case Colormap::kViridis: return "viridis";
-    case Colormap::kInferno: return "inferno";
-    case Colormap::kTurbo: return "turbo";
-    case Colormap::kCoolwarm: return "coolwarm";
+    case Colormap::kIce:
+      return "ice";
+    case Colormap::kViridis:
+      return "viridis";
+    case Colormap::kInferno:
+      return "inferno";
+    case Colormap::kTurbo:
+      return "turbo";
+    case Colormap::kCoolwarm:
+      return "coolwarm";
   }
   return "?";
 }
@@ -109,7 +129,9 @@ std::vector<unsigned char> colormap_table(Colormap map) {
 }
 
 unsigned int pack_rgba(Rgb c, float alpha) {
-  auto b = [](float v) { return static_cast<unsigned int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  auto b = [](float v) {
+    return static_cast<unsigned int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  };
   return b(c.r) | (b(c.g) << 8) | (b(c.b) << 16) | (b(alpha) << 24);
 }
 

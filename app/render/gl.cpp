@@ -9,11 +9,11 @@ ICEDEM_GL_FUNCTIONS(ICEDEM_GL_DEFINE)
 #undef ICEDEM_GL_DEFINE
 
 bool load(context::GetProcFn get_proc, std::string* error) {
-#define ICEDEM_GL_LOAD(fn, type)                                         \
-  fn = reinterpret_cast<PFNGL##type##PROC>(get_proc("gl" #fn));          \
-  if (!fn) {                                                             \
-    if (error) *error = "OpenGL function gl" #fn " is not available";    \
-    return false;                                                        \
+#define ICEDEM_GL_LOAD(fn, type)                                      \
+  fn = reinterpret_cast<PFNGL##type##PROC>(get_proc("gl" #fn));       \
+  if (!fn) {                                                          \
+    if (error) *error = "OpenGL function gl" #fn " is not available"; \
+    return false;                                                     \
   }
   ICEDEM_GL_FUNCTIONS(ICEDEM_GL_LOAD)
 #undef ICEDEM_GL_LOAD

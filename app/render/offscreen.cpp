@@ -21,7 +21,9 @@ struct OffscreenCanvas::Impl {
   bool in_frame = false;
 };
 
-int OffscreenCanvas::max_size() { return context::osmesa_max_size(); }
+int OffscreenCanvas::max_size() {
+  return context::osmesa_max_size();
+}
 
 std::unique_ptr<OffscreenCanvas> OffscreenCanvas::create(int w, int h, std::string* error,
                                                          float font_px) {
@@ -94,7 +96,9 @@ void OffscreenCanvas::clear(float r, float g, float b) {
   gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-ImDrawList* OffscreenCanvas::overlay() { return ImGui::GetForegroundDrawList(); }
+ImDrawList* OffscreenCanvas::overlay() {
+  return ImGui::GetForegroundDrawList();
+}
 
 void OffscreenCanvas::end(std::vector<uint8_t>* rgba) {
   ImGui::Render();

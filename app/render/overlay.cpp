@@ -34,8 +34,8 @@ void draw_colorbar(ImDrawList* dl, float x, float y, float w, float h, Colormap 
   const float fs = ImGui::GetFontSize();
   const ImVec2 tsz = ImGui::CalcTextSize(title.c_str());
   // Panel behind bar, ticks and title so it reads over any background.
-  dl->AddRectFilled(ImVec2(x - 6, y - fs - 10), ImVec2(x + std::max(w + 6 * fs, tsz.x) + 8, y + h + 8),
-                    panel, 4.0f);
+  dl->AddRectFilled(ImVec2(x - 6, y - fs - 10),
+                    ImVec2(x + std::max(w + 6 * fs, tsz.x) + 8, y + h + 8), panel, 4.0f);
   dl->AddText(ImVec2(x, y - fs - 6), text, title.c_str());
   const int steps = 64;
   for (int i = 0; i < steps; ++i) {
@@ -90,17 +90,18 @@ void draw_frame_overlay(ImDrawList* dl, int w, int h, const FrameCaption& cap,
   }
 }
 
-void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title, const std::string& subtitle,
-                           double pressure_max_pa) {
+void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title,
+                           const std::string& subtitle, double pressure_max_pa) {
   const float fs = ImGui::GetFontSize();
-  const float bw = std::max(ImGui::CalcTextSize(title.c_str()).x, ImGui::CalcTextSize(subtitle.c_str()).x);
+  const float bw =
+      std::max(ImGui::CalcTextSize(title.c_str()).x, ImGui::CalcTextSize(subtitle.c_str()).x);
   dl->AddRectFilled(ImVec2(8, 8), ImVec2(20 + bw, 16 + 2.4f * fs), IM_COL32(255, 255, 255, 200), 4);
   dl->AddText(ImVec2(14, 11), IM_COL32(15, 15, 20, 255), title.c_str());
   dl->AddText(ImVec2(14, 12 + 1.2f * fs), IM_COL32(15, 15, 20, 255), subtitle.c_str());
   const float bar_h = std::min(0.45f * float(h), 260.0f);
   if (pressure_max_pa > 0)
-    draw_colorbar(dl, float(w) - 6.5f * fs - 16, 16 + 1.4f * fs, 0.9f * fs, bar_h, Colormap::kInferno, 0.0,
-                  pressure_max_pa / 1e3, "mean kPa");
+    draw_colorbar(dl, float(w) - 6.5f * fs - 16, 16 + 1.4f * fs, 0.9f * fs, bar_h,
+                  Colormap::kInferno, 0.0, pressure_max_pa / 1e3, "mean kPa");
 }
 
 std::vector<std::string> help_lines() {
@@ -113,7 +114,8 @@ std::vector<std::string> help_lines() {
       "Lines: bonds. Yellow = starting to soften, red = about to break.",
       "  White/magenta blinking: a bond broke within the last half second.",
       "Hull: grey topsides, red bottom; yellow-orange where the ice presses (hull kPa).",
-      "Dark blue: water. Ice and hull fade into it with depth; the 'under' view looks up from below.",
+      "Dark blue: water. Ice and hull fade into it with depth; the 'under' view looks up from "
+      "below.",
       "Mouse: left-drag orbit, right/middle-drag pan, wheel zoom, click a sphere to inspect.",
   };
 }

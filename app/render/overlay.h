@@ -21,12 +21,12 @@ void draw_colorbar(ImDrawList* dl, float x, float y, float w, float h, Colormap 
 
 // Everything written over an off-screen frame.
 struct FrameCaption {
-  std::string title;            // scene name
-  double time = 0;              // s
+  std::string title;  // scene name
+  double time = 0;    // s
   int bonds_broken = 0;
   int bonds_total = 0;
-  std::string view;             // camera view name
-  PlotSpec force_plot;          // resistance vs time so far; empty series = no plot
+  std::string view;     // camera view name
+  PlotSpec force_plot;  // resistance vs time so far; empty series = no plot
 };
 
 // Caption top-left, particle and pressure colour bars on the right, force plot bottom-left.
@@ -35,8 +35,8 @@ void draw_frame_overlay(ImDrawList* dl, int w, int h, const FrameCaption& cap,
 
 // A hull-only picture (the load map of `icedem report`): a title box top-left and the hull
 // pressure colour bar (0 .. pressure_max, shown in kPa) on the right.
-void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title, const std::string& subtitle,
-                           double pressure_max_pa);
+void draw_hull_map_overlay(ImDrawList* dl, int w, int h, const std::string& title,
+                           const std::string& subtitle, double pressure_max_pa);
 
 // The colour legend for teaching (what each colour means), as wrapped ImGui text lines.
 std::vector<std::string> help_lines();

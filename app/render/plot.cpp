@@ -54,8 +54,8 @@ std::string tick_label(double v, double step) {
 
 namespace {
 
-const ImU32 kPalette[] = {IM_COL32(31, 119, 180, 255), IM_COL32(255, 127, 14, 255),
-                          IM_COL32(44, 160, 44, 255),  IM_COL32(214, 39, 40, 255),
+const ImU32 kPalette[] = {IM_COL32(31, 119, 180, 255),  IM_COL32(255, 127, 14, 255),
+                          IM_COL32(44, 160, 44, 255),   IM_COL32(214, 39, 40, 255),
                           IM_COL32(148, 103, 189, 255), IM_COL32(140, 86, 75, 255),
                           IM_COL32(227, 119, 194, 255), IM_COL32(127, 127, 127, 255),
                           IM_COL32(188, 189, 34, 255),  IM_COL32(23, 190, 207, 255)};
@@ -87,7 +87,8 @@ void range_of(const PlotSpec& s, bool y, bool log, double* lo, double* hi) {
   }
   if (!y)
     for (const auto& m : s.markers)
-      if (std::isfinite(m.x) && (!log || m.x > 0)) *lo = std::min(*lo, m.x), *hi = std::max(*hi, m.x);
+      if (std::isfinite(m.x) && (!log || m.x > 0))
+        *lo = std::min(*lo, m.x), *hi = std::max(*hi, m.x);
 }
 
 void finish_range(double* lo, double* hi, bool log, bool pad, bool include_zero) {
@@ -239,7 +240,8 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
     ml = std::max(ml, text_size(ylab.back()).x);
   }
   ml += 0.8f * fs + 6;
-  const float mt = (spec.title.empty() ? 0.6f : 1.6f) * fs + (spec.y_label.empty() ? 0 : 1.2f * fs) + 4;
+  const float mt =
+      (spec.title.empty() ? 0.6f : 1.6f) * fs + (spec.y_label.empty() ? 0 : 1.2f * fs) + 4;
   const float mb = 1.4f * fs + (spec.x_label.empty() ? 0 : 1.3f * fs) + 4;
   const float mr = 0.9f * fs;
   const float px0 = x0 + ml, px1 = x1 - mr, py0 = y0 + mt, py1 = y1 - mb;
@@ -302,7 +304,8 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
     const PlotSeries& s = spec.series[k];
     const ImU32 col = s.color ? s.color : kPalette[k % 10];
     if (s.running_mean > 0) {
-      if (s.line) draw_line(dl, ax, ay, s.x, s.y, with_alpha(col, 0.30f), std::max(1.0f, 0.7f * s.thickness));
+      if (s.line)
+        draw_line(dl, ax, ay, s.x, s.y, with_alpha(col, 0.30f), std::max(1.0f, 0.7f * s.thickness));
       const auto m = running_mean(s.x, s.y, s.running_mean);
       draw_line(dl, ax, ay, s.x, m, col, s.thickness + 1.0f);
     } else if (s.line) {
@@ -321,7 +324,8 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
         std::snprintf(buf, sizeof buf, " (mean over %g)", s.running_mean);
         name += buf;
       }
-      legend.push_back({name, col, s.thickness + (s.running_mean > 0 ? 1.0f : 0.0f), s.points && !s.line});
+      legend.push_back(
+          {name, col, s.thickness + (s.running_mean > 0 ? 1.0f : 0.0f), s.points && !s.line});
     }
   }
   // Stage markers: dashed vertical lines, labels staggered so neighbours do not overlap.
@@ -330,7 +334,8 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
     if (!ax.valid(m.x)) continue;
     const float px = ax.px(m.x);
     const ImU32 col = m.color ? m.color : with_alpha(c_axis, 0.7f);
-    for (float y = py0; y < py1; y += 8) dl->AddLine(ImVec2(px, y), ImVec2(px, std::min(py1, y + 4)), col, 1.2f);
+    for (float y = py0; y < py1; y += 8)
+      dl->AddLine(ImVec2(px, y), ImVec2(px, std::min(py1, y + 4)), col, 1.2f);
     if (!m.label.empty()) text(px + 3, py0 + 2 + float(k % 3) * 1.1f * fs, col, m.label);
   }
   dl->PopClipRect();
@@ -345,7 +350,9 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
     const float w_box = lw + sw + 14, h_box = lh * float(legend.size()) + 6;
     auto hidden = [&](float lx, float ly0) {
       int n = 0;
-      auto in = [&](float x, float y) { return x >= lx && x <= lx + w_box && y >= ly0 && y <= ly0 + h_box; };
+      auto in = [&](float x, float y) {
+        return x >= lx && x <= lx + w_box && y >= ly0 && y <= ly0 + h_box;
+      };
       for (const PlotSeries& sr : spec.series) {
         const size_t m = std::min(sr.x.size(), sr.y.size());
         for (size_t i = 0; i < m; ++i) {

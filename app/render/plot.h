@@ -12,20 +12,20 @@ struct ImDrawList;
 namespace icedem::render {
 
 struct PlotSeries {
-  std::string name;              // legend entry; empty = not in the legend
-  std::vector<double> x, y;      // same length; non-finite points break the line
-  uint32_t color = 0;            // IM_COL32 (ABGR); 0 = next of the default palette
-  float thickness = 1.5f;        // px
-  bool points = false;           // draw a dot at every point (for sparse data)
-  bool line = true;              // join the points
-  double running_mean = 0;       // > 0: also draw the trailing mean over this x window,
-                                 // bold, with the raw series faint
+  std::string name;          // legend entry; empty = not in the legend
+  std::vector<double> x, y;  // same length; non-finite points break the line
+  uint32_t color = 0;        // IM_COL32 (ABGR); 0 = next of the default palette
+  float thickness = 1.5f;    // px
+  bool points = false;       // draw a dot at every point (for sparse data)
+  bool line = true;          // join the points
+  double running_mean = 0;   // > 0: also draw the trailing mean over this x window,
+                             // bold, with the raw series faint
 };
 
 struct PlotMarker {
-  double x = 0;                  // where the vertical line goes
-  std::string label;             // written at the top of the line
-  uint32_t color = 0;            // 0 = grey
+  double x = 0;        // where the vertical line goes
+  std::string label;   // written at the top of the line
+  uint32_t color = 0;  // 0 = grey
 };
 
 struct PlotSpec {
@@ -38,11 +38,11 @@ struct PlotSpec {
   double x_max = std::numeric_limits<double>::quiet_NaN();
   double y_min = std::numeric_limits<double>::quiet_NaN();
   double y_max = std::numeric_limits<double>::quiet_NaN();
-  bool y_include_zero = false;   // stretch the linear y range to contain 0
+  bool y_include_zero = false;  // stretch the linear y range to contain 0
   bool legend = true;
   bool grid = true;
-  bool dark = false;             // light text on a dark panel (window overlays)
-  float font_scale = 1.0f;       // text size relative to the current ImGui font
+  bool dark = false;        // light text on a dark panel (window overlays)
+  float font_scale = 1.0f;  // text size relative to the current ImGui font
 };
 
 // Trailing mean of y over the x window [x_i - window, x_i] (x ascending).

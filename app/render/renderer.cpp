@@ -14,22 +14,32 @@ namespace icedem::render {
 
 const char* field_name(ColorField f) {
   switch (f) {
-    case ColorField::kDamage: return "damage";
-    case ColorField::kBroken: return "broken";
-    case ColorField::kSpeed: return "speed";
-    case ColorField::kHeight: return "height";
-    case ColorField::kStress: return "stress";
+    case ColorField::kDamage:
+      return "damage";
+    case ColorField::kBroken:
+      return "broken";
+    case ColorField::kSpeed:
+      return "speed";
+    case ColorField::kHeight:
+      return "height";
+    case ColorField::kStress:
+      return "stress";
   }
   return "?";
 }
 
 const char* field_label(ColorField f) {
   switch (f) {
-    case ColorField::kDamage: return "largest bond damage (0 intact, 1 broken)";
-    case ColorField::kBroken: return "broken bonds per particle";
-    case ColorField::kSpeed: return "speed (m/s)";
-    case ColorField::kHeight: return "height z (m)";
-    case ColorField::kStress: return "bond stress / strength";
+    case ColorField::kDamage:
+      return "largest bond damage (0 intact, 1 broken)";
+    case ColorField::kBroken:
+      return "broken bonds per particle";
+    case ColorField::kSpeed:
+      return "speed (m/s)";
+    case ColorField::kHeight:
+      return "height z (m)";
+    case ColorField::kStress:
+      return "bond stress / strength";
   }
   return "?";
 }
@@ -49,17 +59,22 @@ bool parse_field(const std::string& s, ColorField* f) {
 
 Colormap default_colormap(ColorField f) {
   return (f == ColorField::kSpeed || f == ColorField::kHeight) ? Colormap::kViridis
-                                                                : Colormap::kIce;
+                                                               : Colormap::kIce;
 }
 
 namespace {
 float field_value(const StateView& v, ColorField f, int i) {
   switch (f) {
-    case ColorField::kDamage: return v.damage ? v.damage[i] : 0.0f;
-    case ColorField::kBroken: return v.broken ? float(v.broken[i]) : 0.0f;
-    case ColorField::kSpeed: return v.velocity ? float(norm(v.velocity[i])) : 0.0f;
-    case ColorField::kHeight: return float(v.position[i].z);
-    case ColorField::kStress: return v.stress ? v.stress[i] : 0.0f;
+    case ColorField::kDamage:
+      return v.damage ? v.damage[i] : 0.0f;
+    case ColorField::kBroken:
+      return v.broken ? float(v.broken[i]) : 0.0f;
+    case ColorField::kSpeed:
+      return v.velocity ? float(norm(v.velocity[i])) : 0.0f;
+    case ColorField::kHeight:
+      return float(v.position[i].z);
+    case ColorField::kStress:
+      return v.stress ? v.stress[i] : 0.0f;
   }
   return 0.0f;
 }
@@ -397,8 +412,13 @@ FrameInfo Renderer::draw(const StateView& v, const Camera& cam, const RenderOpti
       const float val = pmax > 0 ? float(std::clamp(p / pmax, 0.0, 1.0)) : 0.0f;
       const Vec3* vs[3] = {&a, &b, &c};
       for (int k = 0; k < 3; ++k)
-        m.hull_verts[3 * t + k] = {float(vs[k]->x), float(vs[k]->y), float(vs[k]->z),
-                                   float(nrm.x),    float(nrm.y),    float(nrm.z), val};
+        m.hull_verts[3 * t + k] = {float(vs[k]->x),
+                                   float(vs[k]->y),
+                                   float(vs[k]->z),
+                                   float(nrm.x),
+                                   float(nrm.y),
+                                   float(nrm.z),
+                                   val};
     }
     gl::BindVertexArray(m.hull_vao);
     gl::BindBuffer(GL_ARRAY_BUFFER, m.hull_vbo);

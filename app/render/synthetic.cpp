@@ -58,10 +58,13 @@ void add_hull(SyntheticScene* s, double length, double beam, double draft, doubl
   const double hb = 0.5 * beam;
   // Outline of the waterplane, counter-clockwise from above, stem at x = 0.
   const Vec3 o[5] = {{0, 0, 0}, {-bow, hb, 0}, {-length, hb, 0}, {-length, -hb, 0}, {-bow, -hb, 0}};
-  auto tri = [&](Vec3 a, Vec3 b, Vec3 c) { s->hull.push_back(a), s->hull.push_back(b), s->hull.push_back(c); };
+  auto tri = [&](Vec3 a, Vec3 b, Vec3 c) {
+    s->hull.push_back(a), s->hull.push_back(b), s->hull.push_back(c);
+  };
   for (int k = 0; k < 5; ++k) {
     const Vec3 a = o[k], b = o[(k + 1) % 5];
-    const Vec3 a0{a.x, a.y, -draft}, a1{a.x, a.y, freeboard}, b0{b.x, b.y, -draft}, b1{b.x, b.y, freeboard};
+    const Vec3 a0{a.x, a.y, -draft}, a1{a.x, a.y, freeboard}, b0{b.x, b.y, -draft},
+        b1{b.x, b.y, freeboard};
     tri(a0, b0, b1);
     tri(a0, b1, a1);
   }

@@ -18,15 +18,15 @@ struct SyntheticScene {
   std::vector<float> bond_damage;
   std::vector<uint8_t> bond_state;
   std::vector<double> bond_break_time;
-  std::vector<Vec3> hull;                 // 3 per triangle
-  std::vector<double> pressure;           // per triangle
+  std::vector<Vec3> hull;        // 3 per triangle
+  std::vector<double> pressure;  // per triangle
   Vec3 ship_position;
   double ship_heading = 0;
 
-  StateView view() const;                 // points into this object
+  StateView view() const;  // points into this object
   // Sets a bond's damage and state and refreshes its particles' damage/broken fields.
   void set_bond(int b, float damage, uint8_t state, double break_time);
-  void refresh_particles();               // damage, broken, stress from the bonds
+  void refresh_particles();  // damage, broken, stress from the bonds
 };
 
 // nx x ny x layers spheres of radius r on a square lattice with x in [0, 2 r nx), y

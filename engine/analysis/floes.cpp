@@ -23,7 +23,8 @@ std::int32_t find_root(std::vector<std::int32_t>& parent, std::int32_t p) {
 }  // namespace
 
 Components connected_components(std::size_t n, std::span<const std::int32_t> bi,
-                                std::span<const std::int32_t> bj, std::span<const std::uint8_t> intact) {
+                                std::span<const std::int32_t> bj,
+                                std::span<const std::uint8_t> intact) {
   if (bi.size() != bj.size() || bi.size() != intact.size())
     throw std::invalid_argument("connected_components: bond arrays differ in length");
   if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
@@ -38,7 +39,10 @@ Components connected_components(std::size_t n, std::span<const std::int32_t> bi,
     const std::int32_t a = find_root(parent, bi[b]), c = find_root(parent, bj[b]);
     if (a == c) continue;
     // The smaller index becomes the root: the result does not depend on the bond order.
-    if (a < c) parent[c] = a; else parent[a] = c;
+    if (a < c)
+      parent[c] = a;
+    else
+      parent[a] = c;
   }
   Components out;
   out.label.assign(n, -1);
@@ -63,7 +67,8 @@ std::vector<Piece> measure_pieces(const Components& c, std::span<const Vec3> pos
   if (layers < 1) throw std::invalid_argument("measure_pieces: layers must be >= 1");
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<Piece> pieces(c.size());
-  std::vector<double> xmin(c.size(), inf), xmax(c.size(), -inf), ymin(c.size(), inf), ymax(c.size(), -inf);
+  std::vector<double> xmin(c.size(), inf), xmax(c.size(), -inf), ymin(c.size(), inf),
+      ymax(c.size(), -inf);
   for (std::size_t p = 0; p < pos.size(); ++p) {
     const auto k = static_cast<std::size_t>(c.label[p]);
     Piece& pc = pieces[k];
@@ -123,8 +128,14 @@ Histogram histogram(std::span<const double> values, std::span<const double> edge
   h.counts.assign(edges.size() - 1, 0);
   for (const double v : values) {
     if (!std::isfinite(v)) continue;
-    if (v < edges.front()) { ++h.below; continue; }
-    if (v > edges.back()) { ++h.above; continue; }
+    if (v < edges.front()) {
+      ++h.below;
+      continue;
+    }
+    if (v > edges.back()) {
+      ++h.above;
+      continue;
+    }
     // First edge strictly greater than v; v == edges.back() goes to the last bin.
     auto it = std::upper_bound(edges.begin(), edges.end(), v);
     std::size_t bin = static_cast<std::size_t>(it - edges.begin());
@@ -136,7 +147,8 @@ Histogram histogram(std::span<const double> values, std::span<const double> edge
 }
 
 std::vector<double> uniform_edges(double lo, double hi, std::size_t bins) {
-  if (bins < 1 || !(hi > lo)) throw std::invalid_argument("uniform_edges: need bins >= 1 and hi > lo");
+  if (bins < 1 || !(hi > lo))
+    throw std::invalid_argument("uniform_edges: need bins >= 1 and hi > lo");
   std::vector<double> e(bins + 1);
   for (std::size_t k = 0; k <= bins; ++k)
     e[k] = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(bins);

@@ -9,10 +9,10 @@
 //   area = sum over its particles of d_k^2 / layers,   d_k = 2 r_k,
 // i.e. each sphere stands for a d x d column of the plate per particle layer through the
 // thickness: a volume-equivalent plan area (a piece holding only part of the layers of a
-// column is counted by its volume, not its footprint). Chosen over the planar convex hull because (1) broken pieces are often
-// non-convex (cusps, partial cracks) and the hull overestimates them; (2) the hull of
-// 1-3 centres has zero area; (3) the count estimate is O(n) and additive: the pieces'
-// areas sum to the sheet's area, a check the hull cannot give. It is exact for a simple
+// column is counted by its volume, not its footprint). Chosen over the planar convex hull because
+// (1) broken pieces are often non-convex (cusps, partial cracks) and the hull overestimates them;
+// (2) the hull of 1-3 centres has zero area; (3) the count estimate is O(n) and additive: the
+// pieces' areas sum to the sheet's area, a check the hull cannot give. It is exact for a simple
 // cubic lattice, which is what geometry/ice_cover.h builds (pass layers = IceCover::layers);
 // for another packing it is off by that packing's constant area factor
 // (e.g. 0.866 for an in-plane hexagonal one), which cancels in relative comparisons and
@@ -31,9 +31,9 @@
 namespace icedem::analysis {
 
 struct Components {
-  std::vector<std::int32_t> label;          // per particle: its component label     n
-  std::vector<std::size_t> count;           // per component: number of particles   n_comp
-  std::vector<std::int32_t> first_particle; // per component: its smallest index    n_comp
+  std::vector<std::int32_t> label;           // per particle: its component label     n
+  std::vector<std::size_t> count;            // per component: number of particles   n_comp
+  std::vector<std::int32_t> first_particle;  // per component: its smallest index    n_comp
   std::size_t size() const { return count.size(); }
 };
 
@@ -45,12 +45,12 @@ Components connected_components(std::size_t n, std::span<const std::int32_t> bon
                                 std::span<const std::uint8_t> intact);
 
 struct Piece {
-  std::size_t count = 0;      // particles in the piece
-  double area_m2 = 0;         // single-layer-equivalent area, see above (m^2)
-  Vec3 centroid_m;            // mean of the particle centres (m)
-  double size_m = 0;          // characteristic size sqrt(area_m2) (m)
-  double extent_x_m = 0;      // max(x + r) - min(x - r) over its particles (m)
-  double extent_y_m = 0;      // max(y + r) - min(y - r) over its particles (m)
+  std::size_t count = 0;  // particles in the piece
+  double area_m2 = 0;     // single-layer-equivalent area, see above (m^2)
+  Vec3 centroid_m;        // mean of the particle centres (m)
+  double size_m = 0;      // characteristic size sqrt(area_m2) (m)
+  double extent_x_m = 0;  // max(x + r) - min(x - r) over its particles (m)
+  double extent_y_m = 0;  // max(y + r) - min(y - r) over its particles (m)
 };
 
 // One Piece per component, in label order. pos and radius are per particle (m).
@@ -78,10 +78,11 @@ double characteristic_length_m(double youngs_modulus_pa, double thickness_m, dou
                                double water_density = 1025.0, double gravity = 9.81);
 
 struct Histogram {
-  std::vector<double> edges;        // bin edges, ascending, size = bins + 1
-  std::vector<std::size_t> counts;  // per bin; bin k is [edges[k], edges[k+1]), the last also holds edges.back()
-  std::size_t below = 0;            // values < edges.front()
-  std::size_t above = 0;            // values > edges.back()
+  std::vector<double> edges;  // bin edges, ascending, size = bins + 1
+  std::vector<std::size_t>
+      counts;  // per bin; bin k is [edges[k], edges[k+1]), the last also holds edges.back()
+  std::size_t below = 0;  // values < edges.front()
+  std::size_t above = 0;  // values > edges.back()
 };
 
 // Counts of `values` in the bins given by `edges` (>= 2 strictly increasing values;

@@ -12,15 +12,17 @@
 namespace icedem::analysis {
 
 struct WaterlineDimensions {
-  double stem_rake_m = 0;         // (depth - draft) / tan phi: deck stem ahead of waterline stem (m)
+  double stem_rake_m = 0;  // (depth - draft) / tan phi: deck stem ahead of waterline stem (m)
   double waterline_length_m = 0;  // length - stem rake (m)
   double bow_length_m = 0;        // L_bow = (B / 2) / tan alpha, waterline stem to full beam (m)
-  double parallel_midbody_m = 0;  // L_par = waterline length - L_bow (wall sides to the transom) (m)
+  double parallel_midbody_m =
+      0;  // L_par = waterline length - L_bow (wall sides to the transom) (m)
 };
 
 // Throws std::invalid_argument for non-positive sizes, draft > depth, angles outside
 // (0, 90) deg, or a bow longer than the waterline.
-WaterlineDimensions wedge_hull_waterline(double length_m, double beam_m, double depth_m, double draft_m,
-                                         double stem_angle_deg, double entrance_angle_deg);
+WaterlineDimensions wedge_hull_waterline(double length_m, double beam_m, double depth_m,
+                                         double draft_m, double stem_angle_deg,
+                                         double entrance_angle_deg);
 
 }  // namespace icedem::analysis

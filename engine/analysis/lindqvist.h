@@ -18,18 +18,24 @@
 
 namespace icedem::analysis {
 
-constexpr double deg_to_rad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / 3.14159265358979323846; }
+constexpr double deg_to_rad(double deg) {
+  return deg * 3.14159265358979323846 / 180.0;
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * 180.0 / 3.14159265358979323846;
+}
 
 struct LindqvistInput {
   // Hull
-  double length_m = 160.0;       // L, waterline length (m)
-  double beam_m = 27.0;          // B, waterline breadth (m)
-  double draft_m = 9.0;          // T, draught (m)
-  double stem_angle_rad = deg_to_rad(30.0);      // phi, stem angle from horizontal at the water line (rad), 30 deg
-  double entrance_angle_rad = deg_to_rad(30.0);  // alpha, waterline entrance half-angle (rad), 30 deg
+  double length_m = 160.0;  // L, waterline length (m)
+  double beam_m = 27.0;     // B, waterline breadth (m)
+  double draft_m = 9.0;     // T, draught (m)
+  double stem_angle_rad =
+      deg_to_rad(30.0);  // phi, stem angle from horizontal at the water line (rad), 30 deg
+  double entrance_angle_rad =
+      deg_to_rad(30.0);  // alpha, waterline entrance half-angle (rad), 30 deg
   // Ice
-  double ice_thickness_m = 0.6;  // h (m)
+  double ice_thickness_m = 0.6;         // h (m)
   double flexural_strength_pa = 0.5e6;  // sigma_f (Pa)
   double youngs_modulus_pa = 2.0e9;     // E (Pa)
   double poisson = 0.3;                 // nu (-)
@@ -38,17 +44,17 @@ struct LindqvistInput {
   double water_density = 1025.0;        // rho_w (kg/m^3)
   double gravity = 9.81;                // g (m/s^2)
   // Motion
-  double speed_m_s = 1.0;               // v, ship speed (m/s)
+  double speed_m_s = 1.0;  // v, ship speed (m/s)
 };
 
 struct LindqvistResult {
-  double psi_rad = 0;           // atan(tan phi / sin alpha) (rad)
-  double crushing_N = 0;        // R_c at zero speed (N)
-  double bending_N = 0;         // R_b at zero speed (N)
-  double submersion_N = 0;      // R_s at zero speed (N)
+  double psi_rad = 0;                  // atan(tan phi / sin alpha) (rad)
+  double crushing_N = 0;               // R_c at zero speed (N)
+  double bending_N = 0;                // R_b at zero speed (N)
+  double submersion_N = 0;             // R_s at zero speed (N)
   double crush_bend_speed_factor = 1;  // 1 + 1.4 v / sqrt(g h) (-)
   double submersion_speed_factor = 1;  // 1 + 9.4 v / sqrt(g L) (-)
-  double total_N = 0;           // (R_c + R_b) * first factor + R_s * second factor (N)
+  double total_N = 0;                  // (R_c + R_b) * first factor + R_s * second factor (N)
 };
 
 // Throws std::invalid_argument for non-physical input (non-positive dimensions, angles

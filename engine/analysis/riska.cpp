@@ -11,8 +11,9 @@ RiskaResult riska(const RiskaInput& in) {
   if (!(L > 0 && B > 0 && T > 0 && h > 0 && Lpar >= 0 && Lbow >= 0 && in.speed_m_s >= 0))
     throw std::invalid_argument("riska: non-physical hull, ice or speed input");
   using K = RiskaCoefficients;
-  const double c1_kN = K::f1 * B * Lpar * h / (2.0 * T / B + 1.0) +
-                       (1.0 + 0.021 * phi) * (K::f2 * B * h * h + K::f3 * Lbow * h * h + K::f4 * B * Lbow * h);
+  const double c1_kN =
+      K::f1 * B * Lpar * h / (2.0 * T / B + 1.0) +
+      (1.0 + 0.021 * phi) * (K::f2 * B * h * h + K::f3 * Lbow * h * h + K::f4 * B * Lbow * h);
   const double c2_kN = (1.0 + 0.063 * phi) * (K::g1 * std::pow(h, 1.5) + K::g2 * B * h) +
                        K::g3 * h * (1.0 + 1.2 * T / B) * B * B / std::sqrt(L);
   RiskaResult r;

@@ -21,28 +21,28 @@
 namespace icedem::analysis {
 
 struct RiskaInput {
-  double length_m = 160.0;             // L, ship length (m; Lpp, ~ waterline length)
-  double beam_m = 27.0;                // B, breadth (m)
-  double draft_m = 9.0;                // T, draught (m)
-  double parallel_midbody_m = 80.0;    // L_par, length of the parallel midbody at the water line (m)
-  double bow_length_m = 40.0;          // L_bow, stem to full beam at the water line (m)
-  double stem_angle_deg = 30.0;        // phi, stem angle from horizontal (DEGREES)
-  double ice_thickness_m = 0.6;        // h (m)
-  double speed_m_s = 1.0;              // v (m/s)
+  double length_m = 160.0;           // L, ship length (m; Lpp, ~ waterline length)
+  double beam_m = 27.0;              // B, breadth (m)
+  double draft_m = 9.0;              // T, draught (m)
+  double parallel_midbody_m = 80.0;  // L_par, length of the parallel midbody at the water line (m)
+  double bow_length_m = 40.0;        // L_bow, stem to full beam at the water line (m)
+  double stem_angle_deg = 30.0;      // phi, stem angle from horizontal (DEGREES)
+  double ice_thickness_m = 0.6;      // h (m)
+  double speed_m_s = 1.0;            // v (m/s)
 };
 
 struct RiskaResult {
-  double c1_N = 0;         // C1, speed-independent part (N)
-  double c2_N_s_per_m = 0; // C2, resistance per unit speed (N per m/s)
-  double total_N = 0;      // C1 + C2 v (N)
+  double c1_N = 0;          // C1, speed-independent part (N)
+  double c2_N_s_per_m = 0;  // C2, resistance per unit speed (N per m/s)
+  double total_N = 0;       // C1 + C2 v (N)
 };
 
 // The seven constants in the formula's own units (kN based); see the header comment.
 struct RiskaCoefficients {
   static constexpr double f1 = 0.23, f2 = 4.58, f3 = 1.47, f4 = 0.29;  // kN/m^3
-  static constexpr double g1 = 18.9;  // kN/(m/s m^1.5)
-  static constexpr double g2 = 0.67;  // kN/(m/s m^2)
-  static constexpr double g3 = 1.55;  // kN/(m/s m^2.5)
+  static constexpr double g1 = 18.9;                                   // kN/(m/s m^1.5)
+  static constexpr double g2 = 0.67;                                   // kN/(m/s m^2)
+  static constexpr double g3 = 1.55;                                   // kN/(m/s m^2.5)
 };
 
 // Throws std::invalid_argument for non-positive L, B, T, h, negative L_par, L_bow, v.

@@ -10,7 +10,8 @@ namespace icedem::analysis {
 namespace {
 
 // Time at which s first reaches `target`; false if it never does within the record.
-bool crossing_time(std::span<const double> t, std::span<const double> s, double target, double& out) {
+bool crossing_time(std::span<const double> t, std::span<const double> s, double target,
+                   double& out) {
   for (std::size_t k = 0; k < s.size(); ++k) {
     if (s[k] >= target) {
       if (k == 0 || s[k] == target || s[k] == s[k - 1]) {  // exact hit: no interpolation round-off
@@ -88,8 +89,10 @@ RunStages find_stages(std::span<const double> t_s, const std::function<double(do
   return find_stages(t_s, s, in);
 }
 
-WindowStats window_stats(std::span<const double> t, std::span<const double> v, double t0, double t1) {
-  if (t.size() != v.size()) throw std::invalid_argument("window_stats: t and value differ in length");
+WindowStats window_stats(std::span<const double> t, std::span<const double> v, double t0,
+                         double t1) {
+  if (t.size() != v.size())
+    throw std::invalid_argument("window_stats: t and value differ in length");
   WindowStats st;
   double sum = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
@@ -112,9 +115,11 @@ WindowStats window_stats(std::span<const double> t, std::span<const double> v, d
   return st;
 }
 
-WindowStats window_stats(std::span<const double> t, std::span<const double> v, const TimeWindow& w) {
+WindowStats window_stats(std::span<const double> t, std::span<const double> v,
+                         const TimeWindow& w) {
   if (w.empty) {
-    if (t.size() != v.size()) throw std::invalid_argument("window_stats: t and value differ in length");
+    if (t.size() != v.size())
+      throw std::invalid_argument("window_stats: t and value differ in length");
     return {};
   }
   return window_stats(t, v, w.t0_s, w.t1_s);

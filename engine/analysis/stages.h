@@ -31,9 +31,9 @@
 namespace icedem::analysis {
 
 struct TimeWindow {
-  double t0_s = 0;     // start (s)
-  double t1_s = 0;     // end (s)
-  bool empty = true;   // true: no usable window (t0_s, t1_s then mean nothing)
+  double t0_s = 0;    // start (s)
+  double t1_s = 0;    // end (s)
+  bool empty = true;  // true: no usable window (t0_s, t1_s then mean nothing)
   double duration_s() const { return empty ? 0.0 : t1_s - t0_s; }
 };
 
@@ -48,14 +48,15 @@ struct RunStages {
   double contact_time_s = 0;  // time of s = 0 (first contact); meaningless if !contact
   bool contact = false;       // the stem reached the ice edge within the record
   TimeWindow entering, steady, leaving;
-  std::string reason;         // empty when `steady` is usable; otherwise why it is empty
+  std::string reason;  // empty when `steady` is usable; otherwise why it is empty
 };
 
 // s_m[k] is the stem travel at time t_s[k]; times strictly increasing, s non-decreasing is
 // expected (a ship going ahead). A threshold's time is the first sample at or past it,
 // linearly interpolated from the sample before. Throws std::invalid_argument if the
 // arrays differ in length, have fewer than 2 samples, or times do not increase.
-RunStages find_stages(std::span<const double> t_s, std::span<const double> s_m, const StageInput& in);
+RunStages find_stages(std::span<const double> t_s, std::span<const double> s_m,
+                      const StageInput& in);
 
 // The same with s given as a function of time, sampled at the times t_s.
 RunStages find_stages(std::span<const double> t_s, const std::function<double(double)>& s_of_t,
@@ -74,6 +75,7 @@ struct WindowStats {
 WindowStats window_stats(std::span<const double> t_s, std::span<const double> value, double t0_s,
                          double t1_s);
 // Over a TimeWindow; an empty window gives count = 0.
-WindowStats window_stats(std::span<const double> t_s, std::span<const double> value, const TimeWindow& w);
+WindowStats window_stats(std::span<const double> t_s, std::span<const double> value,
+                         const TimeWindow& w);
 
 }  // namespace icedem::analysis

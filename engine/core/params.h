@@ -8,90 +8,93 @@
 namespace icedem {
 
 struct IceParams {
-  double length = 150.0;              // m, along x (Table 2)
-  double width = 50.0;                // m, along y (Table 2)
-  double thickness = 0.6;             // m (Table 2)
-  double particle_diameter = 0.3;     // m, requested; adjusted so whole layers fill the thickness
-  double layers = 0;                  // whole layers through the thickness; 0 = round(thickness / particle_diameter)
-  double density = 970.0;             // kg/m^3 (Table 2)
-  double start_x = 0.0;               // m, x of the cover's near edge (the ship enters here)
-  double spacing_ratio = 1.0;         // lattice spacing over diameter; < 1 starts the spheres overlapping
-  double mass_ratio = 1.0;            // density of every other sphere (checkerboard) times this
-  std::string packing = "cubic";      // cubic, hcp or random (geometry/packing.h)
-  double radius_spread = 0.2;         // random packing: radii uniform in r_mean (1 +- this)
-  double seed = 1;                    // random packing: the realisation (a whole number)
+  double length = 150.0;           // m, along x (Table 2)
+  double width = 50.0;             // m, along y (Table 2)
+  double thickness = 0.6;          // m (Table 2)
+  double particle_diameter = 0.3;  // m, requested; adjusted so whole layers fill the thickness
+  double layers =
+      0;  // whole layers through the thickness; 0 = round(thickness / particle_diameter)
+  double density = 970.0;      // kg/m^3 (Table 2)
+  double start_x = 0.0;        // m, x of the cover's near edge (the ship enters here)
+  double spacing_ratio = 1.0;  // lattice spacing over diameter; < 1 starts the spheres overlapping
+  double mass_ratio = 1.0;     // density of every other sphere (checkerboard) times this
+  std::string packing = "cubic";  // cubic, hcp or random (geometry/packing.h)
+  double radius_spread = 0.2;     // random packing: radii uniform in r_mean (1 +- this)
+  double seed = 1;                // random packing: the realisation (a whole number)
   // The ice by its measured properties (issue 13); 0 = not given. When given, the run derives
   // the bond micro-parameters that reproduce them on the scene's packing (lab/calibration.h).
-  double flexural_strength = 0;       // Pa, sigma_f of a three-point bending test
-  double youngs_modulus = 0;          // Pa, E of the same test (the plate's bending modulus)
-  double compressive_strength = 0;    // Pa, sigma_c of uniaxial compression in the plane
+  double flexural_strength = 0;     // Pa, sigma_f of a three-point bending test
+  double youngs_modulus = 0;        // Pa, E of the same test (the plate's bending modulus)
+  double compressive_strength = 0;  // Pa, sigma_c of uniaxial compression in the plane
 };
 
 struct BondParams {
-  bool enabled = true;                // join lattice neighbours by parallel bonds
-  double strength = 1.2e6;            // Pa, sigma_b^max, tensile strength of eq. [1] (Table 2)
-  double shear_strength = 1.2e6;      // Pa, tau limit of eq. [2]
-  double modulus = 2.0e8;             // Pa, bond Young's modulus: k_n_bar = modulus / L0 (README: why 0.2 GPa)
-  double shear_ratio = 0.5;           // k_s_bar / k_n_bar
-  double radius_ratio = 1.0;          // lambda: bond radius = lambda * min(rA, rB)
-  double softening = 1.0;             // k2 / k1: unloading slope over loading slope (Fig. 1b)
-  double damping = 0.05;              // viscous damping ratio on bond normal and shear motion
+  bool enabled = true;            // join lattice neighbours by parallel bonds
+  double strength = 1.2e6;        // Pa, sigma_b^max, tensile strength of eq. [1] (Table 2)
+  double shear_strength = 1.2e6;  // Pa, tau limit of eq. [2]
+  double modulus = 2.0e8;  // Pa, bond Young's modulus: k_n_bar = modulus / L0 (README: why 0.2 GPa)
+  double shear_ratio = 0.5;   // k_s_bar / k_n_bar
+  double radius_ratio = 1.0;  // lambda: bond radius = lambda * min(rA, rB)
+  double softening = 1.0;     // k2 / k1: unloading slope over loading slope (Fig. 1b)
+  double damping = 0.05;      // viscous damping ratio on bond normal and shear motion
 };
 
 struct ContactParams {
   bool enabled = true;
-  double kn = 3.8e7;                  // N/m, K_n (Table 2)
-  double ks_ratio = 0.5;              // K_s / K_n (seed: K_s = 0.5 K_n)
-  double friction = 0.3;              // mu_pp (Table 2)
-  double restitution = 0.4;           // e_pp (Table 2)
-  bool clamp_normal = false;          // clamp eq. [3] at zero (no attraction while separating)
+  double kn = 3.8e7;          // N/m, K_n (Table 2)
+  double ks_ratio = 0.5;      // K_s / K_n (seed: K_s = 0.5 K_n)
+  double friction = 0.3;      // mu_pp (Table 2)
+  double restitution = 0.4;   // e_pp (Table 2)
+  bool clamp_normal = false;  // clamp eq. [3] at zero (no attraction while separating)
 };
 
 struct WallParams {
-  double kn = 3.8e7;                  // N/m, normal stiffness of sphere-hull contact
-  double friction = 0.1;              // mu_wp (Table 2)
-  double restitution = 0.3;           // e_wp (Table 2)
+  double kn = 3.8e7;         // N/m, normal stiffness of sphere-hull contact
+  double friction = 0.1;     // mu_wp (Table 2)
+  double restitution = 0.3;  // e_wp (Table 2)
 };
 
 struct WaterParams {
-  bool enabled = true;                // buoyancy and drag; gravity acts regardless
-  double density = 1025.0;            // kg/m^3
-  double level = 0.0;                 // m, z of the free surface
-  double drag_coefficient = 0.5;      // C_d of a sphere, on the submerged frontal area
-  double rotational_drag = 0.05;      // C_r: torque = -C_r rho_w r^5 |w| w (submerged fraction)
-  double current_x = 0.0;             // m/s, current velocity
-  double current_y = 0.0;             // m/s
+  bool enabled = true;            // buoyancy and drag; gravity acts regardless
+  double density = 1025.0;        // kg/m^3
+  double level = 0.0;             // m, z of the free surface
+  double drag_coefficient = 0.5;  // C_d of a sphere, on the submerged frontal area
+  double rotational_drag = 0.05;  // C_r: torque = -C_r rho_w r^5 |w| w (submerged fraction)
+  double current_x = 0.0;         // m/s, current velocity
+  double current_y = 0.0;         // m/s
 };
 
 struct BoundaryParams {
-  bool enabled = true;                // resisting boundary on the far edge and both sides (Fig. 1a)
-  double width = 0.0;                 // m, band held by the boundary; 0 = one particle
-  double stiffness_ratio = 1.0;       // tether stiffness over one bond's axial stiffness
-  double damping_ratio = 1.0;         // tether damping over critical
-  bool vertical = true;               // the tether also holds the band's height
+  bool enabled = true;           // resisting boundary on the far edge and both sides (Fig. 1a)
+  double width = 0.0;            // m, band held by the boundary; 0 = one particle
+  double stiffness_ratio = 1.0;  // tether stiffness over one bond's axial stiffness
+  double damping_ratio = 1.0;    // tether damping over critical
+  bool vertical = true;          // the tether also holds the band's height
 };
 
 struct ShipParams {
-  bool enabled = true;                // a hull in the scene
+  bool enabled = true;                            // a hull in the scene
   std::string hull = "../hulls/snow-dragon.obj";  // mesh path, relative to the scene file
-  double draft = 9.0;                 // m, keel depth below the water line (Table 1: H_wl)
-  double speed = 1.0;                 // m/s (Table 2)
-  double turn_radius = 0.0;           // m, 0 = straight; > 0 turns to port, < 0 to starboard
-  double start_gap = 1.0;             // m, open water between stem and ice edge at t = 0
-  double y_offset = 0.0;              // m, lateral position of the track centre line
-  double heave_speed = 0.0;           // m/s, vertical speed of the hull, + up (an indenter)
+  double draft = 9.0;        // m, keel depth below the water line (Table 1: H_wl)
+  double speed = 1.0;        // m/s (Table 2)
+  double turn_radius = 0.0;  // m, 0 = straight; > 0 turns to port, < 0 to starboard
+  double start_gap = 1.0;    // m, open water between stem and ice edge at t = 0
+  double y_offset = 0.0;     // m, lateral position of the track centre line
+  double heave_speed = 0.0;  // m/s, vertical speed of the hull, + up (an indenter)
 };
 
 struct RunParams {
-  double duration = 60.0;             // s of simulated time
-  double dt = 0.0;                    // s; 0 = automatic (dt_safety * stable limit)
-  double dt_safety = 0.8;             // fraction of the stated stable limit used by the automatic step
-  double output_interval = 0.05;      // s between rows of forces.csv
-  double checkpoint_interval = 0.0;   // s of simulated time between checkpoints; 0 = none by simulated time
-  double checkpoint_wall_interval = 300.0;  // s of wall clock between checkpoints; 0 = none by wall clock
-  double gravity = 9.81;              // m/s^2
-  double speed_limit = 100.0;         // m/s; a particle faster than this means divergence
-  bool unprotected = false;           // allow run.dt above the limit and skip divergence checks
+  double duration = 60.0;         // s of simulated time
+  double dt = 0.0;                // s; 0 = automatic (dt_safety * stable limit)
+  double dt_safety = 0.8;         // fraction of the stated stable limit used by the automatic step
+  double output_interval = 0.05;  // s between rows of forces.csv
+  double checkpoint_interval =
+      0.0;  // s of simulated time between checkpoints; 0 = none by simulated time
+  double checkpoint_wall_interval =
+      300.0;                   // s of wall clock between checkpoints; 0 = none by wall clock
+  double gravity = 9.81;       // m/s^2
+  double speed_limit = 100.0;  // m/s; a particle faster than this means divergence
+  bool unprotected = false;    // allow run.dt above the limit and skip divergence checks
 };
 
 struct Params {
@@ -103,7 +106,7 @@ struct Params {
   BoundaryParams boundary;
   ShipParams ship;
   RunParams run;
-  std::string scene_dir = ".";        // folder of the scene file, for relative paths
+  std::string scene_dir = ".";  // folder of the scene file, for relative paths
   // Keys the scene file or a --set gave (the rest kept their defaults), and keys whose values
   // the run derived from others (calibration); to_toml writes the derived ones as comments,
   // so a scene.toml read back derives them again rather than setting them.

@@ -14,6 +14,8 @@ enum ParticleFlag : uint8_t {
 };
 
 // Spheres of ice. n = number of particles.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
 struct Particles {
   std::vector<Vec3> pos;          // centre position, world frame (m)            n
   std::vector<Vec3> vel;          // velocity (m/s)                                n
@@ -45,12 +47,15 @@ struct Particles {
     f(flags), f(broken), f(damage), f(stress);
   }
 };
+// clang-format on
 
 enum BondState : uint8_t { kIntact = 0, kSoftening = 1, kBroken = 2 };
 enum BreakMode : uint8_t { kTensile = 0, kShear = 1 };
 
 // Constants shared by every bond of the same geometry, stiffness and end masses, so the bond
 // loop multiplies instead of dividing (a lattice of equal spheres has one type).
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
 struct BondType {
   double length0 = 0;    // m, centre distance at creation
   double frac_i = 0.5;   // ri / (ri + rj): share of the length from i to the bond centre
@@ -65,6 +70,7 @@ struct BondType {
   double cs = 0;         // shear damping 2 zeta sqrt(m_eff k_s A) (N s/m), undamaged
   double half_inv[4] = {};  // 1 / (2 k) for k = k_n A, k_s A, k_s J, k_n I: elastic energy factors
 };
+// clang-format on
 
 // Parallel bonds (Potyondy & Cundall 2004) between particles i < j. nb = number of bonds.
 // A broken bond stays in the arrays with state kBroken, so indices never shift.
@@ -72,6 +78,8 @@ struct BondType {
 // (block_bonds) such that blocks two apart share no particle, so the bond loop adds each
 // bond's force to both its particles directly: even blocks in parallel, then odd ones, with
 // no race, no atomics and a summation order that does not depend on the thread count.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
 struct Bonds {
   std::vector<int32_t> i, j;      // particle indices                              nb
   std::vector<uint8_t> state;     // BondState                                     nb
@@ -105,21 +113,28 @@ struct Bonds {
     f(energy0), f(damage), f(ratio), f(break_time), f(break_mode);
   }
 };
+// clang-format on
 
 // Per-particle incidence lists in CSR form: for particle p the entries
 // [start[p], start[p+1]) name an item (bond or contact pair) and whether p is its first end.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
 struct Incidence {
   std::vector<int32_t> start;     // n + 1
   std::vector<int32_t> item;      // bond or pair index
   std::vector<uint8_t> first;     // 1 if p is the item's first particle
 };
+// clang-format on
 
 // One recorded bond break.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
 struct BreakEvent {
   double time;                    // s
   Vec3 position;                  // bond centre (m)
   int32_t bond;                   // bond index
   uint8_t mode;                   // BreakMode
 };
+// clang-format on
 
 }  // namespace icedem

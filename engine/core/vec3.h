@@ -35,13 +35,21 @@ struct Vec3 {
   constexpr double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
-constexpr Vec3 operator*(double s, const Vec3& v) { return v * s; }
-constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr Vec3 operator*(double s, const Vec3& v) {
+  return v * s;
+}
+constexpr double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-constexpr double norm2(const Vec3& a) { return dot(a, a); }
+inline double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
+constexpr double norm2(const Vec3& a) {
+  return dot(a, a);
+}
 inline bool finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }

@@ -11,27 +11,34 @@ namespace icedem {
 // quads and the bottom and deck are grids between the port and starboard chains.
 TriMesh generate_hull(const HullSpec& s) {
   const double deg = kPi / 180.0;
-  const double tphi = std::tan(s.stem_angle_deg * deg), talpha = std::tan(s.entrance_angle_deg * deg);
+  const double tphi = std::tan(s.stem_angle_deg * deg),
+               talpha = std::tan(s.entrance_angle_deg * deg);
   if (!(s.length > 0 && s.beam > 0 && s.depth > 0 && s.cell > 0))
     throw MeshError("hull: length, beam, depth and cell must be > 0");
-  if (!(s.stem_angle_deg > 0 && s.stem_angle_deg < 90 && s.entrance_angle_deg > 0 && s.entrance_angle_deg < 90))
+  if (!(s.stem_angle_deg > 0 && s.stem_angle_deg < 90 && s.entrance_angle_deg > 0 &&
+        s.entrance_angle_deg < 90))
     throw MeshError("hull: stem and entrance angles must lie in (0, 90) degrees");
   const double half = 0.5 * s.beam;
   auto x_stem = [&](double z) { return 0.5 * s.length - (s.depth - z) / tphi; };
   auto x_shoulder = [&](double z) { return x_stem(z) - half / talpha; };
   if (x_shoulder(0) <= -0.5 * s.length)
-    throw MeshError("hull: the bow (stem rake + entrance) is longer than the ship; raise the angles or the length");
+    throw MeshError(
+        "hull: the bow (stem rake + entrance) is longer than the ship; raise the angles or the "
+        "length");
 
   const int nz = std::max(1, static_cast<int>(std::ceil(s.depth / s.cell)));
-  const int nb = std::max(1, static_cast<int>(std::ceil(half / std::sin(s.entrance_angle_deg * deg) / s.cell)));
-  const int ns = std::max(1, static_cast<int>(std::ceil((x_shoulder(0) + 0.5 * s.length) / s.cell)));
+  const int nb = std::max(
+      1, static_cast<int>(std::ceil(half / std::sin(s.entrance_angle_deg * deg) / s.cell)));
+  const int ns =
+      std::max(1, static_cast<int>(std::ceil((x_shoulder(0) + 0.5 * s.length) / s.cell)));
   const int ny = std::max(2, static_cast<int>(std::ceil(s.beam / s.cell)));
-  const int m = nb + ns;       // points along one side chain after the stem
+  const int m = nb + ns;          // points along one side chain after the stem
   const int q_loop = 2 * m + ny;  // points per level
 
   // Port chain point i (0 = stem) at height z.
   auto port = [&](int i, double z) -> Vec3 {
-    const Vec3 stem{x_stem(z), 0, z}, shoulder{x_shoulder(z), half, z}, stern{-0.5 * s.length, half, z};
+    const Vec3 stem{x_stem(z), 0, z}, shoulder{x_shoulder(z), half, z},
+        stern{-0.5 * s.length, half, z};
     if (i <= nb) return stem + (shoulder - stem) * (static_cast<double>(i) / nb);
     return shoulder + (stern - shoulder) * (static_cast<double>(i - nb) / ns);
   };
@@ -41,7 +48,8 @@ TriMesh generate_hull(const HullSpec& s) {
     const double z = s.depth * j / nz;
     mesh.vertices.push_back(port(0, z));
     for (int i = 1; i <= m; ++i) mesh.vertices.push_back(port(i, z));
-    for (int k = 1; k < ny; ++k) mesh.vertices.push_back({-0.5 * s.length, half * (1 - 2.0 * k / ny), z});
+    for (int k = 1; k < ny; ++k)
+      mesh.vertices.push_back({-0.5 * s.length, half * (1 - 2.0 * k / ny), z});
     for (int i = m; i >= 1; --i) {
       Vec3 p = port(i, z);
       mesh.vertices.push_back({p.x, -p.y, p.z});
@@ -75,8 +83,10 @@ TriMesh generate_hull(const HullSpec& s) {
       }
     }
     auto tri = [&](int a, int b, int c) {
-      if (up) mesh.tris.push_back({a, b, c});
-      else mesh.tris.push_back({a, c, b});
+      if (up)
+        mesh.tris.push_back({a, b, c});
+      else
+        mesh.tris.push_back({a, c, b});
     };
     for (int k = 0; k < ny; ++k) tri(row[0][0], row[1][k], row[1][k + 1]);
     for (int i = 1; i < m; ++i)

@@ -9,11 +9,13 @@
 
 namespace icedem {
 
-Bonds make_bonds(const Particles& P, const std::vector<std::pair<int, int>>& pairs, const BondParams& bp) {
+Bonds make_bonds(const Particles& P, const std::vector<std::pair<int, int>>& pairs,
+                 const BondParams& bp) {
   Bonds B;
   B.resize(static_cast<int>(pairs.size()));
   for (size_t b = 0; b < pairs.size(); ++b) {
-    const int i = std::min(pairs[b].first, pairs[b].second), j = std::max(pairs[b].first, pairs[b].second);
+    const int i = std::min(pairs[b].first, pairs[b].second),
+              j = std::max(pairs[b].first, pairs[b].second);
     B.i[b] = i;
     B.j[b] = j;
     B.length0[b] = norm(P.pos[j] - P.pos[i]);
@@ -37,7 +39,8 @@ void set_sphere(Particles& P, int k, const Vec3& x, double r, double rho) {
 PackingSpec packing_spec(const IceParams& ice) {
   PackingSpec s;
   if (!parse_packing(ice.packing, &s.type))
-    throw std::runtime_error("key 'ice.packing' = \"" + ice.packing + "\": expected cubic, hcp or random");
+    throw std::runtime_error("key 'ice.packing' = \"" + ice.packing +
+                             "\": expected cubic, hcp or random");
   s.length = ice.length;
   s.width = ice.width;
   s.thickness = ice.thickness;
@@ -58,7 +61,8 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
   try {
     pk = make_packing(packing_spec(p.ice));
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("ice cover (ice.packing = ") + p.ice.packing + "): " + e.what());
+    throw std::runtime_error(std::string("ice cover (ice.packing = ") + p.ice.packing +
+                             "): " + e.what());
   }
   IceCover c;
   c.layers = pk.layers;
@@ -78,7 +82,8 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
 
   const int n = pk.size();
   P.resize(n);
-  const double band = std::max(p.boundary.width, pk.diameter);  // centres nearer than this to an edge
+  const double band =
+      std::max(p.boundary.width, pk.diameter);  // centres nearer than this to an edge
   const double x0 = p.ice.start_x, y0 = p.ship.y_offset - 0.5 * pk.width;
   for (int k = 0; k < n; ++k) {
     const Vec3 x{x0 + pk.pos[k].x, y0 + pk.pos[k].y, c.z_bottom + pk.pos[k].z};
@@ -89,7 +94,10 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
     P.volume[k] = pk.volume[k];
     P.cell_height[k] = pk.cell_height;
     // ice.mass_ratio: a checkerboard of heavier cells on the lattices (mass contrast tests).
-    const bool odd = c.nx > 0 && (k / (c.layers * std::max(c.ny, 1)) + (k / c.layers) % std::max(c.ny, 1) + k % c.layers) % 2 == 1;
+    const bool odd = c.nx > 0 && (k / (c.layers * std::max(c.ny, 1)) +
+                                  (k / c.layers) % std::max(c.ny, 1) + k % c.layers) %
+                                         2 ==
+                                     1;
     const double mk = rho_i * pk.volume[k] * (odd ? p.ice.mass_ratio : 1.0);
     P.mass[k] = mk;
     P.inertia[k] = 0.4 * mk * r * r;

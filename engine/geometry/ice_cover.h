@@ -3,9 +3,9 @@
 // for, floating at the solid plate's hydrostatic equilibrium, with a parallel bond between each
 // bonded pair of the packing.
 #pragma once
-#include "core/params.h"
 #include <utility>
 #include <vector>
+#include "core/params.h"
 
 #include "core/state.h"
 #include "geometry/packing.h"
@@ -33,7 +33,8 @@ IceCover build_ice_cover(const Params& params, Particles& particles, Bonds& bond
 
 // Parallel bonds between the given particle pairs, with the geometry and stiffness of
 // build_ice_cover's bonds (bond radius lambda min(ri, rj), k_n = E_b / L0).
-Bonds make_bonds(const Particles& particles, const std::vector<std::pair<int, int>>& pairs, const BondParams& bp);
+Bonds make_bonds(const Particles& particles, const std::vector<std::pair<int, int>>& pairs,
+                 const BondParams& bp);
 
 // Sets radius, mass and moment of inertia of particle k for density rho (kg/m^3).
 void set_sphere(Particles& particles, int k, const Vec3& position, double radius, double density);

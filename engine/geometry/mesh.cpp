@@ -1,8 +1,8 @@
 #include "geometry/mesh.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,9 +10,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 namespace icedem {
 
@@ -30,17 +30,19 @@ void check_header(const std::string& path, uintmax_t bytes) {
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (head.rfind("ply", 0) == 0 || ext == ".ply") {
     if (head.find("end_header") == std::string::npos)
-      throw MeshError(path + ": PLY file without 'end_header' in its first 64 KiB: not a valid PLY mesh");
+      throw MeshError(path +
+                      ": PLY file without 'end_header' in its first 64 KiB: not a valid PLY mesh");
   }
   if (ext == ".stl" && bytes >= 84 && head.rfind("solid", 0) != 0) {
     uint32_t count = 0;
     std::memcpy(&count, head.data() + 80, 4);
     if (count > static_cast<uint32_t>(kMaxHullTriangles))
-      throw MeshError(path + ": binary STL of " + std::to_string(count) + " triangles; a hull may have at most " +
-                      std::to_string(kMaxHullTriangles));
+      throw MeshError(path + ": binary STL of " + std::to_string(count) +
+                      " triangles; a hull may have at most " + std::to_string(kMaxHullTriangles));
     if (84 + 50ull * count > bytes)
-      throw MeshError(path + ": binary STL header says " + std::to_string(count) + " triangles but the file holds " +
-                      std::to_string((bytes - 84) / 50) + ": truncated or damaged");
+      throw MeshError(path + ": binary STL header says " + std::to_string(count) +
+                      " triangles but the file holds " + std::to_string((bytes - 84) / 50) +
+                      ": truncated or damaged");
   }
 }
 
@@ -52,7 +54,9 @@ TriMesh load_mesh(const std::string& path) {
   Assimp::Importer importer;
   // Refuse meshes far beyond the limit before assimp builds them in memory.
   const auto bytes = std::filesystem::file_size(path);
-  if (bytes > 512ull << 20) throw MeshError(path + ": file of " + std::to_string(bytes >> 20) + " MiB is larger than the 512 MiB a hull may have");
+  if (bytes > 512ull << 20)
+    throw MeshError(path + ": file of " + std::to_string(bytes >> 20) +
+                    " MiB is larger than the 512 MiB a hull may have");
   check_header(path, bytes);
   // No aiProcess_Triangulate: assimp 5.2 aborts on some malformed polygons there; faces of
   // more than three corners are fanned below instead.
@@ -68,7 +72,8 @@ TriMesh load_mesh(const std::string& path) {
   // Join vertices across sub-meshes by exact position so edges between parts match.
   struct Hash {
     size_t operator()(const std::array<double, 3>& a) const {
-      return std::hash<double>()(a[0]) ^ (std::hash<double>()(a[1]) * 31) ^ (std::hash<double>()(a[2]) * 131);
+      return std::hash<double>()(a[0]) ^ (std::hash<double>()(a[1]) * 31) ^
+             (std::hash<double>()(a[2]) * 131);
     }
   };
   std::unordered_map<std::array<double, 3>, int32_t, Hash> index;
@@ -86,11 +91,14 @@ TriMesh load_mesh(const std::string& path) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices < 3) continue;  // points and lines are not part of a surface
       for (unsigned k = 0; k < face.mNumIndices; ++k)
-        if (face.mIndices[k] >= am->mNumVertices) throw MeshError(path + ": a face names a vertex that does not exist");
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw MeshError(path + ": a face names a vertex that does not exist");
       for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)  // a fan over a convex polygon
-        mesh.tris.push_back({remap[face.mIndices[0]], remap[face.mIndices[k]], remap[face.mIndices[k + 1]]});
+        mesh.tris.push_back(
+            {remap[face.mIndices[0]], remap[face.mIndices[k]], remap[face.mIndices[k + 1]]});
       if (mesh.tris.size() > static_cast<size_t>(kMaxHullTriangles))
-        throw MeshError(path + ": more than " + std::to_string(kMaxHullTriangles) + " triangles; a hull may have at most that");
+        throw MeshError(path + ": more than " + std::to_string(kMaxHullTriangles) +
+                        " triangles; a hull may have at most that");
     }
   }
   if (mesh.tris.empty()) throw MeshError(path + ": the file holds no triangles");
@@ -107,22 +115,25 @@ Vec3 triangle_normal(const TriMesh& m, int t) {
 
 double triangle_area(const TriMesh& m, int t) {
   const auto& tri = m.tris[t];
-  return 0.5 * norm(cross(m.vertices[tri[1]] - m.vertices[tri[0]], m.vertices[tri[2]] - m.vertices[tri[0]]));
+  return 0.5 * norm(cross(m.vertices[tri[1]] - m.vertices[tri[0]],
+                          m.vertices[tri[2]] - m.vertices[tri[0]]));
 }
 
 double signed_volume(const TriMesh& m) {
   double v = 0;
-  for (const auto& t : m.tris) v += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]])) / 6.0;
+  for (const auto& t : m.tris)
+    v += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]])) / 6.0;
   return v;
 }
 
 void check_hull(const TriMesh& m, const std::string& name) {
   if (m.size() > kMaxHullTriangles)
-    throw MeshError(name + ": " + std::to_string(m.size()) + " triangles; a hull may have at most " +
-                    std::to_string(kMaxHullTriangles));
+    throw MeshError(name + ": " + std::to_string(m.size()) +
+                    " triangles; a hull may have at most " + std::to_string(kMaxHullTriangles));
   for (size_t v = 0; v < m.vertices.size(); ++v)
     if (!finite(m.vertices[v]))
-      throw MeshError(name + ": vertex " + std::to_string(v) + " is not a finite number (NaN or inf)");
+      throw MeshError(name + ": vertex " + std::to_string(v) +
+                      " is not a finite number (NaN or inf)");
   // Size of the mesh, for a scale-aware degeneracy test.
   Vec3 lo = m.vertices.empty() ? Vec3{} : m.vertices[0], hi = lo;
   for (const auto& v : m.vertices) {
@@ -134,7 +145,8 @@ void check_hull(const TriMesh& m, const std::string& name) {
     const auto& tri = m.tris[t];
     for (int k = 0; k < 3; ++k)
       if (tri[k] < 0 || tri[k] >= static_cast<int>(m.vertices.size()))
-        throw MeshError(name + ": triangle " + std::to_string(t) + " names a vertex that does not exist");
+        throw MeshError(name + ": triangle " + std::to_string(t) +
+                        " names a vertex that does not exist");
     // Degenerate: area below 1e-12 of the mesh's size squared (collapsed or collinear).
     if (triangle_area(m, t) <= 1e-12 * scale * scale)
       throw MeshError(name + ": triangle " + std::to_string(t) + " is degenerate (zero area)");
@@ -142,18 +154,22 @@ void check_hull(const TriMesh& m, const std::string& name) {
   // Closed and consistently oriented: each directed edge once, and its reverse once.
   std::unordered_map<uint64_t, int> directed;
   directed.reserve(m.tris.size() * 3);
-  auto key = [](int32_t a, int32_t b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); };
+  auto key = [](int32_t a, int32_t b) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+  };
   for (int t = 0; t < m.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int32_t a = m.tris[t][k], b = m.tris[t][(k + 1) % 3];
       if (++directed[key(a, b)] > 1)
-        throw MeshError(name + ": edge " + std::to_string(a) + "-" + std::to_string(b) +
-                        " is used twice in the same direction (non-manifold or inconsistent orientation)");
+        throw MeshError(
+            name + ": edge " + std::to_string(a) + "-" + std::to_string(b) +
+            " is used twice in the same direction (non-manifold or inconsistent orientation)");
     }
   for (const auto& [k, count] : directed) {
     const int32_t a = static_cast<int32_t>(k >> 32), b = static_cast<int32_t>(k & 0xffffffffu);
     if (!directed.count(key(b, a)))
-      throw MeshError(name + ": the mesh is open: edge " + std::to_string(a) + "-" + std::to_string(b) +
+      throw MeshError(name + ": the mesh is open: edge " + std::to_string(a) + "-" +
+                      std::to_string(b) +
                       " belongs to only one triangle; a hull must be a closed surface");
   }
   const double vol = signed_volume(m);
@@ -175,7 +191,8 @@ void write_obj(const TriMesh& m, const std::string& path, const std::string& com
       std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", v.x, v.y, v.z);
       o << buf;
     }
-    for (const auto& t : m.tris) o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    for (const auto& t : m.tris)
+      o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
     if (!o.flush()) throw MeshError(path + ": write failed (disk full?)");
   }
   std::filesystem::rename(tmp, path);

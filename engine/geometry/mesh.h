@@ -16,8 +16,8 @@ struct MeshError : std::runtime_error {
 };
 
 struct TriMesh {
-  std::vector<Vec3> vertices;                 // m, ship frame
-  std::vector<std::array<int32_t, 3>> tris;   // counter-clockwise seen from outside
+  std::vector<Vec3> vertices;                // m, ship frame
+  std::vector<std::array<int32_t, 3>> tris;  // counter-clockwise seen from outside
   int size() const { return static_cast<int>(tris.size()); }
 };
 
@@ -33,7 +33,7 @@ TriMesh load_mesh(const std::string& path);
 // Throws MeshError whose message starts with `name`.
 void check_hull(const TriMesh& mesh, const std::string& name);
 
-double signed_volume(const TriMesh& mesh);  // m^3, positive for outward normals
+double signed_volume(const TriMesh& mesh);         // m^3, positive for outward normals
 Vec3 triangle_normal(const TriMesh& mesh, int t);  // unit, outward
 double triangle_area(const TriMesh& mesh, int t);  // m^2
 
@@ -42,10 +42,10 @@ void write_obj(const TriMesh& mesh, const std::string& path, const std::string& 
 
 // Where a mesh crosses the plane z = level: the outline's extent in x and half-beam.
 struct WaterlineExtent {
-  double x_max = 0;       // m, most forward point (the stem at the waterline)
-  double x_min = 0;       // m
-  double half_beam = 0;   // m, largest |y|
-  double x_full_beam = 0; // m, most forward x where |y| reaches 99% of half_beam
+  double x_max = 0;        // m, most forward point (the stem at the waterline)
+  double x_min = 0;        // m
+  double half_beam = 0;    // m, largest |y|
+  double x_full_beam = 0;  // m, most forward x where |y| reaches 99% of half_beam
   bool found = false;
 };
 WaterlineExtent waterline_extent(const TriMesh& mesh, double level);

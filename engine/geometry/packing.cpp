@@ -86,14 +86,17 @@ void cubic(const PackingSpec& s, Packing& P) {
   P.length = P.nx * a;
   P.width = P.ny * a;
   const long long count = static_cast<long long>(P.nx) * P.ny * n;
-  if (count > 200'000'000LL) throw std::invalid_argument("ice cover of " + std::to_string(count) + " particles is too large");
+  if (count > 200'000'000LL)
+    throw std::invalid_argument("ice cover of " + std::to_string(count) +
+                                " particles is too large");
   auto index = [&](int ix, int iy, int iz) { return (ix * P.ny + iy) * n + iz; };
   P.pos.resize(count);
   P.radius.assign(count, r);
   P.volume.assign(count, a * a * a);
   for (int ix = 0; ix < P.nx; ++ix)
     for (int iy = 0; iy < P.ny; ++iy)
-      for (int iz = 0; iz < n; ++iz) P.pos[index(ix, iy, iz)] = {(ix + 0.5) * a, (iy + 0.5) * a, (iz + 0.5) * a};
+      for (int iz = 0; iz < n; ++iz)
+        P.pos[index(ix, iy, iz)] = {(ix + 0.5) * a, (iy + 0.5) * a, (iz + 0.5) * a};
   // Face neighbours, in lattice order.
   for (int ix = 0; ix < P.nx; ++ix)
     for (int iy = 0; iy < P.ny; ++iy)
@@ -115,7 +118,9 @@ void hcp(const PackingSpec& s, Packing& P) {
   P.length = P.nx * d;
   P.width = P.ny * dy;
   const long long count = static_cast<long long>(P.nx) * P.ny * n;
-  if (count > 200'000'000LL) throw std::invalid_argument("ice cover of " + std::to_string(count) + " particles is too large");
+  if (count > 200'000'000LL)
+    throw std::invalid_argument("ice cover of " + std::to_string(count) +
+                                " particles is too large");
   P.pos.resize(count);
   P.radius.assign(count, 0.5 * d);
   P.volume.assign(count, d * dy * P.cell_height);
@@ -125,8 +130,8 @@ void hcp(const PackingSpec& s, Packing& P) {
     for (int iy = 0; iy < P.ny; ++iy)
       for (int iz = 0; iz < n; ++iz) {
         const double bx = iz % 2 ? 0.5 * d : 0.0, by = iz % 2 ? dy / 3 : 0.0;
-        P.pos[(ix * P.ny + iy) * n + iz] = {(ix + 0.5 + 0.5 * (iy % 2)) * d + bx, 0.5 * d + iy * dy + by,
-                                            (iz + 0.5) * P.cell_height};
+        P.pos[(ix * P.ny + iy) * n + iz] = {(ix + 0.5 + 0.5 * (iy % 2)) * d + bx,
+                                            0.5 * d + iy * dy + by, (iz + 0.5) * P.cell_height};
       }
   // Touching neighbours: at distance d, to rounding.
   P.bonds = near_pairs(P, 1e-9 * d, 1.5 * d);
@@ -140,7 +145,8 @@ void random_packing(const PackingSpec& s, Packing& P) {
   P.length = s.length;
   P.width = s.width;
   if (s.length < 2 * rmax || s.width < 2 * rmax)
-    throw std::invalid_argument("the plate is smaller than its largest sphere (diameter " + std::to_string(2 * rmax) + " m)");
+    throw std::invalid_argument("the plate is smaller than its largest sphere (diameter " +
+                                std::to_string(2 * rmax) + " m)");
   const double mean_r2 = rm * rm * (1 + sp * sp / 3);
   // Stratified: the plate is cut into blocks of about 3 x 3 mean cells, and each block gets its
   // share of discs at uniformly random places within it. The density is then even on the
@@ -151,8 +157,11 @@ void random_packing(const PackingSpec& s, Packing& P) {
   const double side = 3 * std::sqrt(cell_area);
   const int bx = std::max(1, static_cast<int>(std::round(s.length / side)));
   const int by = std::max(1, static_cast<int>(std::round(s.width / side)));
-  const double count = std::max(1.0, std::round(kRandomAreaFraction * s.length * s.width / (kPi * mean_r2)));
-  if (count > 50'000'000.0) throw std::invalid_argument("random cover of " + std::to_string(count) + " particles is too large");
+  const double count =
+      std::max(1.0, std::round(kRandomAreaFraction * s.length * s.width / (kPi * mean_r2)));
+  if (count > 50'000'000.0)
+    throw std::invalid_argument("random cover of " + std::to_string(count) +
+                                " particles is too large");
   const int n = static_cast<int>(count);
   Rng rng{s.seed};
   P.radius.resize(n);
@@ -164,7 +173,8 @@ void random_packing(const PackingSpec& s, Packing& P) {
     P.radius[k] = r;
     // Disc k goes to block k * blocks / n: every block gets n / blocks of them, to one.
     const long long b = static_cast<long long>(k) * blocks / n;
-    const double x = (static_cast<double>(b / by) + rng.uniform()) * wx, y = (static_cast<double>(b % by) + rng.uniform()) * wy;
+    const double x = (static_cast<double>(b / by) + rng.uniform()) * wx,
+                 y = (static_cast<double>(b % by) + rng.uniform()) * wy;
     P.pos[k] = {std::clamp(x, r, s.length - r), std::clamp(y, r, s.width - r), 0.5 * s.thickness};
   }
   // Grow the discs from 0.7 of their radii to their full size in ten steps, and at each step
@@ -262,7 +272,8 @@ void random_packing(const PackingSpec& s, Packing& P) {
   double sum_r2 = 0;
   for (double r : P.radius) sum_r2 += r * r;
   P.volume.resize(n);
-  for (int k = 0; k < n; ++k) P.volume[k] = s.length * s.width * s.thickness * P.radius[k] * P.radius[k] / sum_r2;
+  for (int k = 0; k < n; ++k)
+    P.volume[k] = s.length * s.width * s.thickness * P.radius[k] * P.radius[k] / sum_r2;
 }
 
 }  // namespace
@@ -276,9 +287,12 @@ bool parse_packing(const std::string& name, PackingType* type) {
 
 const char* packing_name(PackingType type) {
   switch (type) {
-    case PackingType::kCubic: return "cubic";
-    case PackingType::kHcp: return "hcp";
-    case PackingType::kRandom: return "random";
+    case PackingType::kCubic:
+      return "cubic";
+    case PackingType::kHcp:
+      return "hcp";
+    case PackingType::kRandom:
+      return "random";
   }
   return "";
 }
@@ -294,13 +308,20 @@ Packing make_packing(const PackingSpec& s) {
   if (!(s.thickness > 0) || !(s.length > 0) || !(s.width > 0))
     throw std::invalid_argument("the plate must have a positive length, width and thickness");
   if (s.type == PackingType::kRandom && s.layers > 1)
-    throw std::invalid_argument("a random packing is one layer through the thickness (ice.layers = 1 or 0)");
+    throw std::invalid_argument(
+        "a random packing is one layer through the thickness (ice.layers = 1 or 0)");
   Packing P;
   P.layers = packing_layers(s);
   switch (s.type) {
-    case PackingType::kCubic: cubic(s, P); break;
-    case PackingType::kHcp: hcp(s, P); break;
-    case PackingType::kRandom: random_packing(s, P); break;
+    case PackingType::kCubic:
+      cubic(s, P);
+      break;
+    case PackingType::kHcp:
+      hcp(s, P);
+      break;
+    case PackingType::kRandom:
+      random_packing(s, P);
+      break;
   }
   return P;
 }
@@ -315,18 +336,22 @@ PackingCount count_packing(const PackingSpec& s) {
     c.nx = std::floor(s.length / a + 1e-9);
     c.ny = std::floor(s.width / a + 1e-9);
     c.particles = c.nx * c.ny * n;
-    if (c.particles > 0) c.bonds = (c.nx - 1) * c.ny * n + c.nx * (c.ny - 1) * n + c.nx * c.ny * (n - 1);
+    if (c.particles > 0)
+      c.bonds = (c.nx - 1) * c.ny * n + c.nx * (c.ny - 1) * n + c.nx * c.ny * (n - 1);
   } else if (s.type == PackingType::kHcp) {
     c.diameter = c.layers == 1 ? s.thickness : s.thickness / n * std::sqrt(1.5);
     const double dy = c.diameter * std::sqrt(3.0) / 2;
     c.nx = std::floor(s.length / c.diameter + 1e-9);
     c.ny = s.width >= c.diameter ? std::floor((s.width - c.diameter) / dy + 1e-9) + 1 : 0;
     c.particles = c.nx * c.ny * n;
-    c.bonds = 3 * c.particles + 3 * c.nx * c.ny * (n - 1);  // in plane 3 per sphere, 3 per sphere between layers
+    c.bonds = 3 * c.particles +
+              3 * c.nx * c.ny * (n - 1);  // in plane 3 per sphere, 3 per sphere between layers
   } else {
     c.diameter = s.thickness;
-    const double rm = 0.5 * s.thickness, mean_r2 = rm * rm * (1 + s.radius_spread * s.radius_spread / 3);
-    c.particles = std::max(1.0, std::round(kRandomAreaFraction * s.length * s.width / (kPi * mean_r2)));
+    const double rm = 0.5 * s.thickness,
+                 mean_r2 = rm * rm * (1 + s.radius_spread * s.radius_spread / 3);
+    c.particles =
+        std::max(1.0, std::round(kRandomAreaFraction * s.length * s.width / (kPi * mean_r2)));
     c.bonds = 2.1 * c.particles;  // measured: 2.08 per sphere (a mean of 4.2 bonded neighbours)
   }
   return c;

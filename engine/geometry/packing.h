@@ -33,24 +33,26 @@ const char* packing_name(PackingType type);
 
 struct PackingSpec {
   PackingType type = PackingType::kCubic;
-  double length = 0, width = 0, thickness = 0;  // m: the plate [0, length] x [0, width] x [0, thickness]
-  double diameter = 0;        // m, requested sphere diameter (sets the layers when layers = 0)
-  int layers = 0;             // whole layers through the thickness; 0 = round(thickness / diameter)
-  double spacing_ratio = 1;   // cubic: lattice spacing over sphere diameter (< 1: overlapping start)
-  double radius_spread = 0;   // random: radii uniform in r_mean (1 +- radius_spread)
-  uint64_t seed = 1;          // random: the realisation
+  double length = 0, width = 0,
+         thickness = 0;      // m: the plate [0, length] x [0, width] x [0, thickness]
+  double diameter = 0;       // m, requested sphere diameter (sets the layers when layers = 0)
+  int layers = 0;            // whole layers through the thickness; 0 = round(thickness / diameter)
+  double spacing_ratio = 1;  // cubic: lattice spacing over sphere diameter (< 1: overlapping start)
+  double radius_spread = 0;  // random: radii uniform in r_mean (1 +- radius_spread)
+  uint64_t seed = 1;         // random: the realisation
 };
 
 struct Packing {
-  std::vector<Vec3> pos;                  // m, sphere centres in the plate's frame
-  std::vector<double> radius;             // m
-  std::vector<double> volume;             // m^3, the plate's volume each stands for
-  std::vector<std::pair<int, int>> bonds; // bonded pairs, i < j, sorted
-  double cell_height = 0;                 // m, height of each sphere's cell (thickness / layers)
-  double diameter = 0;                    // m: lattices' sphere diameter, random's mean
+  std::vector<Vec3> pos;                   // m, sphere centres in the plate's frame
+  std::vector<double> radius;              // m
+  std::vector<double> volume;              // m^3, the plate's volume each stands for
+  std::vector<std::pair<int, int>> bonds;  // bonded pairs, i < j, sorted
+  double cell_height = 0;                  // m, height of each sphere's cell (thickness / layers)
+  double diameter = 0;                     // m: lattices' sphere diameter, random's mean
   int layers = 1;
-  double length = 0, width = 0;           // m, plan extent the cells fill (volumes sum to length width thickness)
-  int nx = 0, ny = 0;                     // lattice counts along x and y (0 for random)
+  double length = 0,
+         width = 0;    // m, plan extent the cells fill (volumes sum to length width thickness)
+  int nx = 0, ny = 0;  // lattice counts along x and y (0 for random)
   int size() const { return static_cast<int>(pos.size()); }
 };
 

@@ -18,7 +18,8 @@ struct BoundaryStepResult {
 };
 
 // `k_tether` (N/m) is the spring of each held particle.
-BoundaryStepResult boundary_forces(Particles& P, const BoundaryParams& bp, double k_tether, double dt);
+BoundaryStepResult boundary_forces(Particles& P, const BoundaryParams& bp, double k_tether,
+                                   double dt);
 
 // Energy stored in particle i's tether (J), as boundary_forces counts it.
 double tether_energy(const Particles& P, int i, const BoundaryParams& bp, double k_tether);

@@ -24,6 +24,7 @@ struct ContactStepResult {
 // As in Potyondy & Cundall's bonded-particle model, the contact acts in parallel with a
 // bond: bonded neighbours that overlap push apart as any other pair, so when a bond
 // breaks under compression no contact force appears out of nothing. Thread-parallel.
-ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp, double dt);
+ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
+                                 double dt);
 
 }  // namespace icedem

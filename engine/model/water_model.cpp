@@ -18,7 +18,8 @@ WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, doub
     const double frac = c > 0 ? v_sub / P.volume[i] : v_sub / (4.0 / 3.0 * kPi * r * r * r);
     const Vec3 u = P.vel[i] - current;
     const Vec3 drag = u * (-0.5 * wp.density * wp.drag_coefficient * kPi * r * r * frac * norm(u));
-    const Vec3 tdrag = P.omega[i] * (-wp.rotational_drag * wp.density * r * r * r * r * r * frac * norm(P.omega[i]));
+    const Vec3 tdrag = P.omega[i] * (-wp.rotational_drag * wp.density * r * r * r * r * r * frac *
+                                     norm(P.omega[i]));
     const Vec3 f = Vec3{0, 0, wp.density * g * v_sub} + drag;
     P.force[i] += f;
     P.torque[i] += tdrag;

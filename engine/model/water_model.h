@@ -12,8 +12,9 @@ struct WaterStepResult {
   double stored = 0;      // J: potential of the buoyancy forces (rho_w g buoyancy_potential)
 };
 
-// Adds buoyancy rho_w g V_sub (up) of the ice each particle stands for (model/buoyancy.h), drag -1/2 rho_w C_d A f |u| u with u the velocity
-// relative to the current and f = V_sub / V, and the drag torque -C_r rho_w r^5 f |w| w.
+// Adds buoyancy rho_w g V_sub (up) of the ice each particle stands for (model/buoyancy.h), drag
+// -1/2 rho_w C_d A f |u| u with u the velocity relative to the current and f = V_sub / V, and the
+// drag torque -C_r rho_w r^5 f |w| w.
 WaterStepResult water_forces(Particles& P, const WaterParams& wp, double gravity, double dt);
 
 }  // namespace icedem

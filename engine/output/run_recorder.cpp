@@ -45,12 +45,13 @@ analysis::RunStages plan_stages(const Simulation& sim) {
   const Params& p = sim.params();
   const double duration = p.run.duration;
   std::vector<double> t(2001);
-  for (size_t k = 0; k < t.size(); ++k) t[k] = duration * static_cast<double>(k) / static_cast<double>(t.size() - 1);
+  for (size_t k = 0; k < t.size(); ++k)
+    t[k] = duration * static_cast<double>(k) / static_cast<double>(t.size() - 1);
   analysis::StageInput in;
   in.bow_length_m = sim.bow_length();
   in.ice_length_m = sim.ice_length();
-  const double lc = analysis::characteristic_length_m(sheet_modulus(p), p.ice.thickness, 0.3, p.water.density,
-                                                      std::max(p.run.gravity, 1e-9));
+  const double lc = analysis::characteristic_length_m(
+      sheet_modulus(p), p.ice.thickness, 0.3, p.water.density, std::max(p.run.gravity, 1e-9));
   in.far_margin_m = std::max(p.boundary.width, sim.particle_diameter()) + 2 * lc;
   if (!p.ship.enabled || p.ship.speed <= 0) {
     analysis::RunStages s;
@@ -58,30 +59,37 @@ analysis::RunStages plan_stages(const Simulation& sim) {
     s.reason = "no moving hull: the whole run is taken as steady";
     return s;
   }
-  return analysis::find_stages(t, [&](double time) { return sim.stem_travel(time); }, in);
+  return analysis::find_stages(
+      t, [&](double time) { return sim.stem_travel(time); }, in);
 }
 
 RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool resuming)
-    : dir_(dir), stages_(plan_stages(sim)), watch_(analysis::energy_watch_floor(sim.params(), sim.particle_diameter())) {
+    : dir_(dir),
+      stages_(plan_stages(sim)),
+      watch_(analysis::energy_watch_floor(sim.params(), sim.particle_diameter())) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw OutputError(dir + ": cannot create the output folder: " + ec.message());
+  if (ec || !fs::is_directory(dir))
+    throw OutputError(dir + ": cannot create the output folder: " + ec.message());
   // One run per folder: a second run writing here would rename the first one's files.
   lock_fd_ = ::open((fs::path(dir) / ".icedem.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
   if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0)
     throw OutputError(dir + ": another icedem run is writing to this folder");
   // Old results of an earlier run in this folder would mix with ours: remove them first.
   if (!resuming)
-    for (const char* name : {"forces.csv", "breaks.csv", "energy.csv", "summary.json", "hull_loads.csv", "floes.csv",
-                             "report.html"})
+    for (const char* name : {"forces.csv", "breaks.csv", "energy.csv", "summary.json",
+                             "hull_loads.csv", "floes.csv", "report.html"})
       fs::remove(fs::path(dir) / name, ec);
   forces_ = std::fopen((fs::path(dir) / "forces.csv.part").c_str(), "wb");
-  if (!forces_) throw OutputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
+  if (!forces_)
+    throw OutputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
   energy_ = std::fopen((fs::path(dir) / "energy.csv.part").c_str(), "wb");
-  if (!energy_) throw OutputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
+  if (!energy_)
+    throw OutputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
   std::fprintf(forces_, "t,fx,fy,fz,resistance,yaw_moment,stem_travel,bonds_intact,bonds_broken\n");
   std::fprintf(energy_,
-               "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,buoyancy,hull_work,"
+               "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,"
+               "buoyancy,hull_work,"
                "dissipated,"
                "balance_error\n");
   check(forces_, "forces.csv");
@@ -92,13 +100,15 @@ RunRecorder::~RunRecorder() {
   if (energy_) std::fclose(energy_);
   if (!finished_) {
     std::error_code ec;
-    for (const char* name : {"forces.csv.part", "energy.csv.part"}) fs::remove(fs::path(dir_) / name, ec);
+    for (const char* name : {"forces.csv.part", "energy.csv.part"})
+      fs::remove(fs::path(dir_) / name, ec);
   }
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 void RunRecorder::check(FILE* f, const char* name) {
-  if (std::ferror(f)) throw OutputError(dir_ + "/" + name + ": write failed: " + std::strerror(errno));
+  if (std::ferror(f))
+    throw OutputError(dir_ + "/" + name + ": write failed: " + std::strerror(errno));
 }
 
 bool RunRecorder::add_row(const ForceRow& r, const Energy& e, analysis::EnergyEvent* event) {
@@ -130,11 +140,13 @@ void RunRecorder::restore(ByteReader& rd) {
   }
 }
 
-void RunRecorder::emit(const ForceRow& r, const Energy& e) {  std::fprintf(forces_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%d,%d\n", r.t, r.f_ship.x, r.f_ship.y, r.f_ship.z,
-               r.resistance, r.yaw_moment, r.stem_travel, r.bonds_intact, r.bonds_broken);
-  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t, e.kinetic, e.bond_elastic,
-               e.contact_elastic, e.wall_elastic, e.boundary_elastic, e.gravity, e.buoyancy, e.hull_work, e.dissipated,
-               e.balance());
+void RunRecorder::emit(const ForceRow& r, const Energy& e) {
+  std::fprintf(forces_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%d,%d\n", r.t, r.f_ship.x, r.f_ship.y,
+               r.f_ship.z, r.resistance, r.yaw_moment, r.stem_travel, r.bonds_intact,
+               r.bonds_broken);
+  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t, e.kinetic,
+               e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic, e.gravity,
+               e.buoyancy, e.hull_work, e.dissipated, e.balance());
   check(forces_, "forces.csv");
   check(energy_, "energy.csv");
 }
@@ -173,8 +185,8 @@ void RunRecorder::write_hull_loads(const Simulation& sim, nlohmann::json& j) {
     const double mean = tri_steps_ > 0 ? tri_sum_[k] / static_cast<double>(tri_steps_) : 0.0;
     const double peak = tri_steps_ > 0 ? tri_peak_[k] : 0.0;
     (c.y >= 0 ? port : starboard) += mean * area;
-    std::snprintf(buf, sizeof buf, "%d,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.6g,%.6g,%.6g\n", k, c.x, c.y, c.z, n.x, n.y,
-                  n.z, area, mean, peak);
+    std::snprintf(buf, sizeof buf, "%d,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.6g,%.6g,%.6g\n", k, c.x, c.y,
+                  c.z, n.x, n.y, n.z, area, mean, peak);
     out += buf;
   }
   write_file_atomic((fs::path(dir_) / "hull_loads.csv").string(), out);
@@ -199,15 +211,15 @@ void RunRecorder::write_floes(const Simulation& sim, nlohmann::json& j) {
   char buf[200];
   for (size_t k = 0; k < pieces.size(); ++k) {
     const auto& q = pieces[k];
-    std::snprintf(buf, sizeof buf, "%zu,%zu,%.5g,%.5g,%.4f,%.4f,%.4f,%.4f\n", k, q.count, q.area_m2, q.size_m,
-                  q.centroid_m.x, q.centroid_m.y, q.extent_x_m, q.extent_y_m);
+    std::snprintf(buf, sizeof buf, "%zu,%zu,%.5g,%.5g,%.4f,%.4f,%.4f,%.4f\n", k, q.count, q.area_m2,
+                  q.size_m, q.centroid_m.x, q.centroid_m.y, q.extent_x_m, q.extent_y_m);
     out += buf;
   }
   write_file_atomic((fs::path(dir_) / "floes.csv").string(), out);
   const analysis::BreakingLength bl = analysis::typical_breaking_length(pieces);
   const Params& p = sim.params();
-  const double lc = analysis::characteristic_length_m(sheet_modulus(p), p.ice.thickness, 0.3, p.water.density,
-                                                      std::max(p.run.gravity, 1e-9));
+  const double lc = analysis::characteristic_length_m(
+      sheet_modulus(p), p.ice.thickness, 0.3, p.water.density, std::max(p.run.gravity, 1e-9));
   j["pieces"] = pieces.size();
   j["breaking_length"] = bl.pieces_used > 0 ? json(bl.median_m) : json(nullptr);
   j["breaking_pieces"] = bl.pieces_used;
@@ -216,10 +228,12 @@ void RunRecorder::write_floes(const Simulation& sim, nlohmann::json& j) {
   j["breaking_length_over_lc"] = bl.pieces_used > 0 ? json(bl.median_m / lc) : json(nullptr);
 }
 
-void RunRecorder::finish(const Simulation& sim, bool complete, const std::string& status, double wall,
-                         int threads, const std::string& scene_path) {
-  if (std::fflush(forces_) != 0) throw OutputError(dir_ + "/forces.csv: write failed: " + std::strerror(errno));
-  if (std::fflush(energy_) != 0) throw OutputError(dir_ + "/energy.csv: write failed: " + std::strerror(errno));
+void RunRecorder::finish(const Simulation& sim, bool complete, const std::string& status,
+                         double wall, int threads, const std::string& scene_path) {
+  if (std::fflush(forces_) != 0)
+    throw OutputError(dir_ + "/forces.csv: write failed: " + std::strerror(errno));
+  if (std::fflush(energy_) != 0)
+    throw OutputError(dir_ + "/energy.csv: write failed: " + std::strerror(errno));
   std::fclose(forces_);
   std::fclose(energy_);
   forces_ = energy_ = nullptr;
@@ -227,8 +241,8 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   std::string breaks = "t,x,y,z,bond,mode\n";
   char buf[160];
   for (const auto& b : sim.breaks()) {
-    std::snprintf(buf, sizeof buf, "%.6f,%.4f,%.4f,%.4f,%d,%s\n", b.time, b.position.x, b.position.y, b.position.z,
-                  b.bond, b.mode == kTensile ? "tensile" : "shear");
+    std::snprintf(buf, sizeof buf, "%.6f,%.4f,%.4f,%.4f,%d,%s\n", b.time, b.position.x,
+                  b.position.y, b.position.z, b.bond, b.mode == kTensile ? "tensile" : "shear");
     breaks += buf;
   }
   write_file_atomic((fs::path(dir_) / "breaks.csv").string(), breaks);
@@ -236,7 +250,8 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   const analysis::RunStages& st = stages_;
   std::vector<double> t, res;
   for (const auto& r : rows_) t.push_back(r.t), res.push_back(r.resistance);
-  const analysis::WindowStats w = st.steady.empty ? analysis::WindowStats{} : analysis::window_stats(t, res, st.steady);
+  const analysis::WindowStats w =
+      st.steady.empty ? analysis::WindowStats{} : analysis::window_stats(t, res, st.steady);
   json j;
   j["complete"] = complete;
   j["status"] = status;
@@ -252,9 +267,13 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
     j["std_resistance"] = nullptr;
   }
   j["steady_samples"] = w.count;
-  auto window = [](const analysis::TimeWindow& tw) { return tw.empty ? json(nullptr) : json({tw.t0_s, tw.t1_s}); };
+  auto window = [](const analysis::TimeWindow& tw) {
+    return tw.empty ? json(nullptr) : json({tw.t0_s, tw.t1_s});
+  };
   j["steady_window"] = st.steady.empty ? json({0.0, 0.0}) : json({st.steady.t0_s, st.steady.t1_s});
-  j["stages"] = {{"entering", window(st.entering)}, {"steady", window(st.steady)}, {"leaving", window(st.leaving)}};
+  j["stages"] = {{"entering", window(st.entering)},
+                 {"steady", window(st.steady)},
+                 {"leaving", window(st.leaving)}};
   if (!st.reason.empty()) j["stage_note"] = st.reason;
   write_hull_loads(sim, j);
   write_floes(sim, j);
@@ -273,17 +292,24 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["steps"] = sim.steps();
   j["wall_seconds"] = wall;
   j["threads"] = threads;
-  j["particle_steps_per_second"] = wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
+  j["particle_steps_per_second"] =
+      wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
   json parts;
   for (int k = 0; k < static_cast<int>(Part::kCount); ++k)
-    parts[part_name(static_cast<Part>(k))] = {{"seconds", sim.timers().seconds[k]}, {"calls", sim.timers().calls[k]}};
+    parts[part_name(static_cast<Part>(k))] = {{"seconds", sim.timers().seconds[k]},
+                                              {"calls", sim.timers().calls[k]}};
   j["step_parts"] = parts;
   json events = json::array();
   for (const auto& ev : watch_.events()) {
     json parts_j;
-    for (int k = 0; k <= kLedgerParts; ++k) parts_j[ledger_part_name(static_cast<LedgerPart>(k))] = ev.step_residual[k];
-    events.push_back({{"t", ev.t_s}, {"size_j", ev.size_j}, {"threshold_j", ev.threshold_j}, {"part", ev.part},
-                      {"part_step_residual_j", ev.part_j}, {"part_step_t", ev.part_t_s},
+    for (int k = 0; k <= kLedgerParts; ++k)
+      parts_j[ledger_part_name(static_cast<LedgerPart>(k))] = ev.step_residual[k];
+    events.push_back({{"t", ev.t_s},
+                      {"size_j", ev.size_j},
+                      {"threshold_j", ev.threshold_j},
+                      {"part", ev.part},
+                      {"part_step_residual_j", ev.part_j},
+                      {"part_step_t", ev.part_t_s},
                       {"step_residuals_j", parts_j}});
   }
   for (const auto& [key, text] : notes_) j[key] = json::parse(text);

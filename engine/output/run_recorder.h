@@ -22,11 +22,11 @@ struct OutputError : std::runtime_error {
 
 // One row of forces.csv: means over one output interval.
 struct ForceRow {
-  double t = 0;                 // s, end of the interval
-  Vec3 f_ship;                  // N, ship frame
-  double resistance = 0;        // N
-  double yaw_moment = 0;        // N m
-  double stem_travel = 0;       // m past the ice edge
+  double t = 0;            // s, end of the interval
+  Vec3 f_ship;             // N, ship frame
+  double resistance = 0;   // N
+  double yaw_moment = 0;   // N m
+  double stem_travel = 0;  // m past the ice edge
   int bonds_intact = 0, bonds_broken = 0;
 };
 
@@ -69,7 +69,9 @@ class RunRecorder {
   void save(ByteWriter& w) const;
   void restore(ByteReader& r);
   // An extra summary.json field, given as JSON text (the material's derivation).
-  void note(const std::string& key, const std::string& json_text) { notes_.emplace_back(key, json_text); }
+  void note(const std::string& key, const std::string& json_text) {
+    notes_.emplace_back(key, json_text);
+  }
   // A checkpoint was written: its wall time (s) and size (bytes), for summary.json (this
   // session's checkpoints only: a resumed run counts its own).
   void book_checkpoint(double seconds, double bytes) {

@@ -66,7 +66,9 @@ class AtomicFile {
   }
 
  private:
-  [[noreturn]] void fail() { throw VtkError(path_ + ": write failed (disk full?): " + std::strerror(errno)); }
+  [[noreturn]] void fail() {
+    throw VtkError(path_ + ": write failed (disk full?): " + std::strerror(errno));
+  }
   std::string path_, tmp_;
   FILE* f_ = nullptr;
 };
@@ -105,7 +107,9 @@ void open_array(AtomicFile& f, const char* type, const char* name, int component
   }
   f.put(" format=\"ascii\">\n");
 }
-void close_array(AtomicFile& f) { f.put("\n</DataArray>\n"); }
+void close_array(AtomicFile& f) {
+  f.put("\n</DataArray>\n");
+}
 
 // Points: n positions (null: zeros).
 void points(AtomicFile& f, const Vec3* p, long long n) {
@@ -170,12 +174,23 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      case '\'':
+        o += "&apos;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -228,8 +243,12 @@ void write_bonds_vtp(const StateView& v, const std::string& path) {
   f.put(kHeader);
   piece(f, n, 0, nl, 0);
   f.put("<CellData Scalars=\"damage\">\n");
-  scalars(f, "Float32", "damage", nl, [&](long long c) { f.real(v.bond_damage ? v.bond_damage[keep[static_cast<size_t>(c)]] : 0.0f); });
-  scalars(f, "UInt8", "state", nl, [&](long long c) { f.num(v.bond_state ? static_cast<int>(v.bond_state[keep[static_cast<size_t>(c)]]) : 0); });
+  scalars(f, "Float32", "damage", nl, [&](long long c) {
+    f.real(v.bond_damage ? v.bond_damage[keep[static_cast<size_t>(c)]] : 0.0f);
+  });
+  scalars(f, "UInt8", "state", nl, [&](long long c) {
+    f.num(v.bond_state ? static_cast<int>(v.bond_state[keep[static_cast<size_t>(c)]]) : 0);
+  });
   scalars(f, "Int32", "bond", nl, [&](long long c) { f.num(keep[static_cast<size_t>(c)]); });
   f.put("</CellData>\n");
   points(f, v.position, n);
@@ -247,7 +266,8 @@ void write_hull_vtp(const StateView& v, const std::string& path) {
   f.put(kHeader);
   piece(f, 3 * nt, 0, 0, nt);
   f.put("<CellData Scalars=\"pressure\">\n");
-  scalars(f, "Float64", "pressure", nt, [&](long long t) { f.real(v.triangle_pressure ? v.triangle_pressure[t] : 0.0); });
+  scalars(f, "Float64", "pressure", nt,
+          [&](long long t) { f.real(v.triangle_pressure ? v.triangle_pressure[t] : 0.0); });
   f.put("</CellData>\n");
   points(f, v.hull_vertices, 3 * nt);
   cells(f, "Polys", nt, 3, [](long long t, int q) { return 3 * t + q; });
@@ -259,7 +279,8 @@ VtkSeries::VtkSeries(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec || !std::filesystem::is_directory(dir_))
-    throw VtkError(dir_ + ": cannot create the VTK output folder" + (ec ? ": " + ec.message() : ""));
+    throw VtkError(dir_ + ": cannot create the VTK output folder" +
+                   (ec ? ": " + ec.message() : ""));
 }
 
 VtkSeries::~VtkSeries() {
@@ -269,9 +290,15 @@ VtkSeries::~VtkSeries() {
   }
 }
 
-std::string VtkSeries::particles_pvd() const { return (std::filesystem::path(dir_) / "particles.pvd").string(); }
-std::string VtkSeries::bonds_pvd() const { return (std::filesystem::path(dir_) / "bonds.pvd").string(); }
-std::string VtkSeries::hull_pvd() const { return (std::filesystem::path(dir_) / "hull.pvd").string(); }
+std::string VtkSeries::particles_pvd() const {
+  return (std::filesystem::path(dir_) / "particles.pvd").string();
+}
+std::string VtkSeries::bonds_pvd() const {
+  return (std::filesystem::path(dir_) / "bonds.pvd").string();
+}
+std::string VtkSeries::hull_pvd() const {
+  return (std::filesystem::path(dir_) / "hull.pvd").string();
+}
 
 void VtkSeries::write(const StateView& v, double time) {
   const int step = steps();
@@ -285,7 +312,9 @@ void VtkSeries::write(const StateView& v, double time) {
   write_collections();
 }
 
-void VtkSeries::finish() { write_collections(); }
+void VtkSeries::finish() {
+  write_collections();
+}
 
 void VtkSeries::write_collections() {
   bool any_hull = false;
@@ -294,7 +323,9 @@ void VtkSeries::write_collections() {
     const bool is_hull = std::strcmp(kind, "hull") == 0;
     if (is_hull && !any_hull) continue;
     AtomicFile f((std::filesystem::path(dir_) / (std::string(kind) + ".pvd")).string());
-    f.put("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n");
+    f.put(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+        "byte_order=\"LittleEndian\">\n<Collection>\n");
     for (size_t s = 0; s < times_.size(); ++s) {
       if (is_hull && !has_hull_[s]) continue;
       char t[40];

@@ -49,8 +49,8 @@ class VtkSeries {
 
  private:
   std::string dir_;
-  std::vector<double> times_;       // per step
-  std::vector<bool> has_hull_;      // per step
+  std::vector<double> times_;   // per step
+  std::vector<bool> has_hull_;  // per step
   void write_collections();
 };
 

@@ -1,8 +1,8 @@
 // The registry of scene keys: one row per key with its type, unit, meaning and the range it
 // must lie in. Parsing, --set overrides, validation and the README table all read it.
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -25,11 +25,21 @@ struct Range {
   bool lo_open = false, hi_open = false;
   std::string text;  // e.g. "> 0"
 };
-Range positive() { return {0, INFINITY, true, false, "> 0"}; }
-Range non_negative() { return {0, INFINITY, false, false, ">= 0"}; }
-Range any() { return {-INFINITY, INFINITY, false, false, "any value"}; }
-Range unit_open_closed() { return {0, 1, true, false, "in (0, 1]"}; }
-Range unit_closed_open() { return {0, 1, false, true, "in [0, 1)"}; }
+Range positive() {
+  return {0, INFINITY, true, false, "> 0"};
+}
+Range non_negative() {
+  return {0, INFINITY, false, false, ">= 0"};
+}
+Range any() {
+  return {-INFINITY, INFINITY, false, false, "any value"};
+}
+Range unit_open_closed() {
+  return {0, 1, true, false, "in (0, 1]"};
+}
+Range unit_closed_open() {
+  return {0, 1, false, true, "in [0, 1)"};
+}
 
 struct Key {
   std::string name;
@@ -40,12 +50,18 @@ struct Key {
   std::function<void*(Params&)> field;
 };
 
-#define NUM(k, member, u, r, d) \
-  Key { k, Type::kNumber, u, d, r, [](Params& p) -> void* { return &p.member; } }
-#define BOOL(k, member, d) \
-  Key { k, Type::kBool, "-", d, any(), [](Params& p) -> void* { return &p.member; } }
-#define STR(k, member, d) \
-  Key { k, Type::kString, "-", d, any(), [](Params& p) -> void* { return &p.member; } }
+#define NUM(k, member, u, r, d)                                             \
+  Key {                                                                     \
+    k, Type::kNumber, u, d, r, [](Params& p) -> void* { return &p.member; } \
+  }
+#define BOOL(k, member, d)                                                      \
+  Key {                                                                         \
+    k, Type::kBool, "-", d, any(), [](Params& p) -> void* { return &p.member; } \
+  }
+#define STR(k, member, d)                                                         \
+  Key {                                                                           \
+    k, Type::kString, "-", d, any(), [](Params& p) -> void* { return &p.member; } \
+  }
 
 const std::vector<Key>& keys() {
   static const std::vector<Key> k = {
@@ -55,23 +71,32 @@ const std::vector<Key>& keys() {
       NUM("ice.particle_diameter", ice.particle_diameter, "m", positive(),
           "sphere diameter requested; the lattice uses h / round(h / d) so whole layers fill h"),
       NUM("ice.layers", ice.layers, "-", non_negative(),
-          "whole layers of h / layers spheres through the thickness; 0 = round(h / particle_diameter)"),
+          "whole layers of h / layers spheres through the thickness; 0 = round(h / "
+          "particle_diameter)"),
       NUM("ice.density", ice.density, "kg/m^3", positive(), "sea ice density (Table 2)"),
       NUM("ice.start_x", ice.start_x, "m", any(), "x of the cover's near edge"),
       NUM("ice.spacing_ratio", ice.spacing_ratio, "-", unit_open_closed(),
-          "lattice spacing over sphere diameter; below 1 the spheres start overlapping (stress tests)"),
+          "lattice spacing over sphere diameter; below 1 the spheres start overlapping (stress "
+          "tests)"),
       NUM("ice.mass_ratio", ice.mass_ratio, "-", positive(),
-          "every other sphere (checkerboard) has this times the density: mass contrast between neighbours"),
-      STR("ice.packing", ice.packing, "cubic (simple cubic lattice), hcp (hexagonal close packing) or random (one layer of polydisperse spheres, random in plane)"),
+          "every other sphere (checkerboard) has this times the density: mass contrast between "
+          "neighbours"),
+      STR("ice.packing", ice.packing,
+          "cubic (simple cubic lattice), hcp (hexagonal close packing) or random (one layer of "
+          "polydisperse spheres, random in plane)"),
       NUM("ice.radius_spread", ice.radius_spread, "-", unit_closed_open(),
           "random packing: radii uniform in r_mean (1 +- radius_spread)"),
-      NUM("ice.seed", ice.seed, "-", non_negative(), "random packing: the realisation (a whole number)"),
+      NUM("ice.seed", ice.seed, "-", non_negative(),
+          "random packing: the realisation (a whole number)"),
       NUM("ice.flexural_strength", ice.flexural_strength, "Pa", non_negative(),
-          "measured flexural strength sigma_f (three-point bending); 0 = not given. Given, the run calibrates bond.strength"),
+          "measured flexural strength sigma_f (three-point bending); 0 = not given. Given, the run "
+          "calibrates bond.strength"),
       NUM("ice.youngs_modulus", ice.youngs_modulus, "Pa", non_negative(),
-          "measured Young's modulus E (bending); 0 = not given. Given, the run calibrates bond.modulus and sets contact.kn, wall.kn = E d"),
+          "measured Young's modulus E (bending); 0 = not given. Given, the run calibrates "
+          "bond.modulus and sets contact.kn, wall.kn = E d"),
       NUM("ice.compressive_strength", ice.compressive_strength, "Pa", non_negative(),
-          "measured uniaxial compressive strength in the plane; 0 = not given. Given, the run calibrates bond.shear_strength"),
+          "measured uniaxial compressive strength in the plane; 0 = not given. Given, the run "
+          "calibrates bond.shear_strength"),
       BOOL("bond.enabled", bond.enabled, "join lattice neighbours by parallel bonds"),
       NUM("bond.strength", bond.strength, "Pa", non_negative(),
           "tensile bond strength sigma_b^max of eq. [1] (Table 2)"),
@@ -130,7 +155,8 @@ const std::vector<Key>& keys() {
           "open water between the waterline stem and the ice edge at t = 0 (< 0 starts inside)"),
       NUM("ship.y_offset", ship.y_offset, "m", any(), "lateral offset of the track"),
       NUM("ship.heave_speed", ship.heave_speed, "m/s", any(),
-          "vertical speed of the hull, + up: an indenter pressed into the ice (three-point bending)"),
+          "vertical speed of the hull, + up: an indenter pressed into the ice (three-point "
+          "bending)"),
       NUM("run.duration", run.duration, "s", positive(), "simulated time"),
       NUM("run.dt", run.dt, "s", non_negative(), "time step; 0 = automatic"),
       NUM("run.dt_safety", run.dt_safety, "-", unit_open_closed(),
@@ -140,7 +166,8 @@ const std::vector<Key>& keys() {
       NUM("run.checkpoint_interval", run.checkpoint_interval, "s", non_negative(),
           "simulated time between checkpoints (checkpoint.bin); 0 = none by simulated time"),
       NUM("run.checkpoint_wall_interval", run.checkpoint_wall_interval, "s", non_negative(),
-          "wall-clock time between checkpoints, so a killed run resumes from at most this far back; 0 = none by wall clock"),
+          "wall-clock time between checkpoints, so a killed run resumes from at most this far "
+          "back; 0 = none by wall clock"),
       NUM("run.gravity", run.gravity, "m/s^2", non_negative(), "gravitational acceleration"),
       NUM("run.speed_limit", run.speed_limit, "m/s", positive(),
           "a particle faster than this stops the run as diverged"),
@@ -159,7 +186,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1 : 0)});
     std::swap(prev, cur);
   }
   return prev[b.size()];
@@ -174,7 +202,8 @@ const Key* find_key(const std::string& name) {
 std::string unknown_key_message(const std::string& where, const std::string& raw) {
   // A key longer than any real one gets no suggestion (the edit distance would be slow).
   const std::string name = raw.size() > 80 ? raw.substr(0, 80) + "..." : raw;
-  if (raw.size() > 80) return where + "unknown key '" + name + "' (icedem scene keys lists them all)";
+  if (raw.size() > 80)
+    return where + "unknown key '" + name + "' (icedem scene keys lists them all)";
   const Key* best = nullptr;
   size_t best_d = SIZE_MAX;
   for (const auto& k : keys()) {
@@ -185,16 +214,20 @@ std::string unknown_key_message(const std::string& where, const std::string& raw
     if (d < best_d) best_d = d, best = &k;
   }
   std::string msg = where + "unknown key '" + name + "'";
-  if (best && best_d <= std::max<size_t>(3, name.size() / 3)) msg += "; did you mean '" + best->name + "'?";
+  if (best && best_d <= std::max<size_t>(3, name.size() / 3))
+    msg += "; did you mean '" + best->name + "'?";
   msg += " (icedem scene keys lists them all)";
   return msg;
 }
 
 std::string type_name(Type t) {
   switch (t) {
-    case Type::kNumber: return "a number";
-    case Type::kBool: return "true or false";
-    case Type::kString: return "a string";
+    case Type::kNumber:
+      return "a number";
+    case Type::kBool:
+      return "true or false";
+    case Type::kString:
+      return "a string";
   }
   return "";
 }
@@ -236,7 +269,8 @@ std::string where_of(const std::string& file, const toml::source_region& src) {
 // Walks the tables of a parsed document, assigning every leaf key.
 void walk(Params& p, const toml::table& t, const std::string& prefix, const std::string& file) {
   for (const auto& [key, node] : t) {
-    const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    const std::string name =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     const std::string where = where_of(file, node.source());
     if (const auto* sub = node.as_table()) {
       walk(p, *sub, name, file);
@@ -266,7 +300,8 @@ std::string format_number(double v) {
 
 Params load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   Params p;
-  if (std::filesystem::is_directory(path)) throw SceneError(path + ": is a folder, not a scene file");
+  if (std::filesystem::is_directory(path))
+    throw SceneError(path + ": is a folder, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open the scene file");
   std::ostringstream buf;
@@ -338,44 +373,52 @@ void validate(const Params& p) {
     const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) &&
                     (r.hi_open ? v < r.hi : v <= r.hi);
     if (!ok)
-      throw SceneError("key '" + k.name + "' = " + format_number(v) + " is not physical: expected " +
-                           r.text + " (" + k.unit + ")",
+      throw SceneError("key '" + k.name + "' = " + format_number(v) +
+                           " is not physical: expected " + r.text + " (" + k.unit + ")",
                        k.name);
   }
   if (p.ice.layers != std::floor(p.ice.layers) || p.ice.layers > 1e6)
     throw SceneError("key 'ice.layers' = " + format_number(p.ice.layers) +
-                         " is not physical: expected a whole number of layers, 0 (from ice.particle_diameter) to 1e6",
+                         " is not physical: expected a whole number of layers, 0 (from "
+                         "ice.particle_diameter) to 1e6",
                      "ice.layers");
   PackingType packing;
   if (!parse_packing(p.ice.packing, &packing))
-    throw SceneError("key 'ice.packing' = \"" + p.ice.packing + "\": expected cubic, hcp or random", "ice.packing");
+    throw SceneError("key 'ice.packing' = \"" + p.ice.packing + "\": expected cubic, hcp or random",
+                     "ice.packing");
   if (packing == PackingType::kRandom && p.ice.layers > 1)
     throw SceneError("key 'ice.layers' = " + format_number(p.ice.layers) +
-                         ": a random packing is one layer through the thickness (ice.packing = random: set ice.layers = 1 or 0)",
+                         ": a random packing is one layer through the thickness (ice.packing = "
+                         "random: set ice.layers = 1 or 0)",
                      "ice.layers");
   if (p.ice.seed != std::floor(p.ice.seed) || p.ice.seed > 9007199254740992.0)
-    throw SceneError("key 'ice.seed' = " + format_number(p.ice.seed) + ": expected a whole number from 0 to 2^53",
+    throw SceneError("key 'ice.seed' = " + format_number(p.ice.seed) +
+                         ": expected a whole number from 0 to 2^53",
                      "ice.seed");
   // A measured property and the micro-parameter it determines cannot both be given.
   const struct {
     const char* property;
     double value;
     const char* key;
-  } determines[] = {{"ice.flexural_strength", p.ice.flexural_strength, "bond.strength"},
-                    {"ice.youngs_modulus", p.ice.youngs_modulus, "bond.modulus"},
-                    {"ice.compressive_strength", p.ice.compressive_strength, "bond.shear_strength"}};
+  } determines[] = {
+      {"ice.flexural_strength", p.ice.flexural_strength, "bond.strength"},
+      {"ice.youngs_modulus", p.ice.youngs_modulus, "bond.modulus"},
+      {"ice.compressive_strength", p.ice.compressive_strength, "bond.shear_strength"}};
   for (const auto& d : determines)
     if (d.value > 0 && p.was_given(d.key))
-      throw SceneError(std::string("keys '") + d.property + "' and '" + d.key + "' are both set: " + d.property +
-                           " determines " + d.key + " by calibration; give one of them",
+      throw SceneError(std::string("keys '") + d.property + "' and '" + d.key +
+                           "' are both set: " + d.property + " determines " + d.key +
+                           " by calibration; give one of them",
                        d.key);
   if (p.ice.particle_diameter > p.ice.length || p.ice.particle_diameter > p.ice.width)
     throw SceneError("key 'ice.particle_diameter' = " + format_number(p.ice.particle_diameter) +
                          " is larger than the ice cover (ice.length, ice.width)",
                      "ice.particle_diameter");
   if (p.run.output_interval > p.run.duration)
-    throw SceneError("key 'run.output_interval' is longer than run.duration", "run.output_interval");
-  if (p.ship.enabled && p.ship.hull.empty()) throw SceneError("key 'ship.hull' is empty", "ship.hull");
+    throw SceneError("key 'run.output_interval' is longer than run.duration",
+                     "run.output_interval");
+  if (p.ship.enabled && p.ship.hull.empty())
+    throw SceneError("key 'ship.hull' is empty", "ship.hull");
 }
 
 std::string hull_path(const Params& p) {
@@ -387,7 +430,8 @@ std::string hull_path(const Params& p) {
 std::vector<KeyInfo> key_table() {
   std::vector<KeyInfo> out;
   Params def;
-  for (const auto& k : keys()) out.push_back({k.name, type_name(k.type), k.unit, key_value(def, k.name), k.description});
+  for (const auto& k : keys())
+    out.push_back({k.name, type_name(k.type), k.unit, key_value(def, k.name), k.description});
   return out;
 }
 
@@ -397,8 +441,10 @@ std::string key_value(const Params& p, const std::string& name) {
   Params copy = p;
   void* f = k->field(copy);
   switch (k->type) {
-    case Type::kNumber: return format_number(*static_cast<double*>(f));
-    case Type::kBool: return *static_cast<bool*>(f) ? "true" : "false";
+    case Type::kNumber:
+      return format_number(*static_cast<double*>(f));
+    case Type::kBool:
+      return *static_cast<bool*>(f) ? "true" : "false";
     case Type::kString: {
       std::string s = "\"";
       for (char c : *static_cast<std::string*>(f)) {
@@ -421,7 +467,14 @@ std::string to_toml(const Params& p) {
       section = sec;
     }
     std::string value = key_value(p, k.name);
-    if (k.name == "ship.hull") value = key_value([&] { Params q = p; q.ship.hull = hull_path(p); return q; }(), k.name);
+    if (k.name == "ship.hull")
+      value = key_value(
+          [&] {
+            Params q = p;
+            q.ship.hull = hull_path(p);
+            return q;
+          }(),
+          k.name);
     const bool derived = std::find(p.derived.begin(), p.derived.end(), k.name) != p.derived.end();
     out += (derived ? "# " : "") + k.name.substr(dot + 1) + " = " + value +
            (derived ? "  # derived by the run (calibration), not set\n" : "\n");

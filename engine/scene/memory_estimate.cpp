@@ -71,7 +71,8 @@ MemoryEstimate estimate_memory(const Params& p) {
     return e;
   PackingCount c;
   try {
-    c = count_packing(packing_spec(p.ice));  // the counts build_ice_cover makes (random: its estimate)
+    c = count_packing(
+        packing_spec(p.ice));  // the counts build_ice_cover makes (random: its estimate)
   } catch (const std::exception&) {
     return e;  // a bad ice.packing: validate() refuses it
   }

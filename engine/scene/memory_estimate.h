@@ -14,7 +14,8 @@
 //   contact pairs: kPairsPerParticle = 13 per particle x 122 B per pair
 //   bond (Bonds 102 B, reserved BreakEvent 40 B)         142 B
 // so roughly 1.9 kB per particle plus 142 B per bond (3 bonds per particle): ~2.3 kB per
-// particle in all, most of it the contact-pair provision; a bonded sheet uses far less. The hull itself (per triangle) is not counted: at most 2e6 triangles.
+// particle in all, most of it the contact-pair provision; a bonded sheet uses far less. The hull
+// itself (per triangle) is not counted: at most 2e6 triangles.
 #pragma once
 #include <string>
 
@@ -23,22 +24,22 @@
 namespace icedem {
 
 struct MemoryEstimate {
-  long long particles = 0;      // nx * ny * layers (saturates at LLONG_MAX)
-  long long bonds = 0;          // lattice face-neighbour bonds
-  long long pairs = 0;          // contact pairs provisioned: kPairsPerParticle * particles
-  int layers = 0;               // as build_ice_cover
-  double nx = 0, ny = 0;        // lattice counts (double: may exceed int for absurd scenes)
-  double diameter = 0;          // m, d' = h / layers
-  double bytes = 0;             // estimated peak bytes of the simulation state
+  long long particles = 0;  // nx * ny * layers (saturates at LLONG_MAX)
+  long long bonds = 0;      // lattice face-neighbour bonds
+  long long pairs = 0;      // contact pairs provisioned: kPairsPerParticle * particles
+  int layers = 0;           // as build_ice_cover
+  double nx = 0, ny = 0;    // lattice counts (double: may exceed int for absurd scenes)
+  double diameter = 0;      // m, d' = h / layers
+  double bytes = 0;         // estimated peak bytes of the simulation state
 };
 
 // Bytes each item costs; the sum of sizeof of the vectors' element types (see .cpp).
-double bytes_per_particle_state();   // Particles only
-double bytes_per_bond_state();       // Bonds only
+double bytes_per_particle_state();                // Particles only
+double bytes_per_bond_state();                    // Bonds only
 double bytes_per_particle(const Params& params);  // everything charged per particle
 double bytes_per_bond();                          // everything charged per bond
-double bytes_per_pair();                          // one contact pair (PairList + CellGrid + incidence)
-constexpr double kPairsPerParticle = 13;          // capacity provisioned for contact pairs
+double bytes_per_pair();                  // one contact pair (PairList + CellGrid + incidence)
+constexpr double kPairsPerParticle = 13;  // capacity provisioned for contact pairs
 
 // Estimate from the parameters alone; allocates nothing. Does not validate params
 // (non-finite or non-positive sizes give zero counts).

@@ -12,7 +12,8 @@ namespace icedem {
 // Bad input: the message names the file, line/column or key, and what was expected.
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
-  SceneError(const std::string& what, std::string key_name) : std::runtime_error(what), key(std::move(key_name)) {}
+  SceneError(const std::string& what, std::string key_name)
+      : std::runtime_error(what), key(std::move(key_name)) {}
   std::string key;  // the offending key, when one is to blame (load_scene adds its file and line)
 };
 

@@ -61,7 +61,8 @@ void build_pair_list(const Particles& P, PairList& L, CellGrid& g) {
   g.cell_start.assign(ncell + 1, 0);
   for (int k = 0; k < n; ++k) {
     const Vec3& x = P.pos[k];
-    const long long c = (cell_coord(x, 0) * dims[1] + cell_coord(x, 1)) * dims[2] + cell_coord(x, 2);
+    const long long c =
+        (cell_coord(x, 0) * dims[1] + cell_coord(x, 1)) * dims[2] + cell_coord(x, 2);
     g.cell_of[k] = static_cast<int32_t>(c);
     g.cell_start[c + 1]++;
   }

@@ -10,14 +10,14 @@ namespace icedem {
 
 struct PairList {
   // Pairs i < j whose surfaces were within `skin` at the build, sorted by (i, j).
-  std::vector<int32_t> i, j;      // particle indices                              np
-  std::vector<Vec3> shear;        // tangential spring displacement x_s (m)        np
-  std::vector<Vec3> f_on_i;       // contact force on i this step (N); -f on j     np
-  std::vector<Vec3> lever_torque; // n x f_t (N): each sphere's torque is its radius times it np
-  std::vector<int32_t> start;     // CSR by i: pairs of i are [start[i], start[i+1])   n + 1
-  Incidence incidence;            // pairs touching each particle, for the gather
-  std::vector<Vec3> pos_at_build; // positions at the last build (m)               n
-  double skin = 0;                // m
+  std::vector<int32_t> i, j;       // particle indices                              np
+  std::vector<Vec3> shear;         // tangential spring displacement x_s (m)        np
+  std::vector<Vec3> f_on_i;        // contact force on i this step (N); -f on j     np
+  std::vector<Vec3> lever_torque;  // n x f_t (N): each sphere's torque is its radius times it np
+  std::vector<int32_t> start;      // CSR by i: pairs of i are [start[i], start[i+1])   n + 1
+  Incidence incidence;             // pairs touching each particle, for the gather
+  std::vector<Vec3> pos_at_build;  // positions at the last build (m)               n
+  double skin = 0;                 // m
   long long builds = 0;
 
   int size() const { return static_cast<int>(i.size()); }
@@ -26,10 +26,10 @@ struct PairList {
 // Scratch space of the cell grid, kept between builds so a build allocates only when the
 // counts exceed every earlier build.
 struct CellGrid {
-  std::vector<int32_t> cell_of;   // n
+  std::vector<int32_t> cell_of;  // n
   std::vector<int32_t> cell_start, cell_items;
-  std::vector<int32_t> count;     // n
-  std::vector<int32_t> offsets;   // n + 1: pairs of each particle, then their prefix sums
+  std::vector<int32_t> count;    // n
+  std::vector<int32_t> offsets;  // n + 1: pairs of each particle, then their prefix sums
   std::vector<int32_t> new_i, new_j;
   std::vector<Vec3> new_shear;
 };

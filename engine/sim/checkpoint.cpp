@@ -1,8 +1,8 @@
 #include "sim/checkpoint.h"
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
-#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -44,7 +44,8 @@ void write_checkpoint_file(const std::string& path, const std::vector<uint8_t>& 
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw CheckpointError(path + ": cannot rename the checkpoint into place: " + ec.message());
+  if (ec)
+    throw CheckpointError(path + ": cannot rename the checkpoint into place: " + ec.message());
 }
 
 std::vector<uint8_t> read_checkpoint_file(const std::string& path) {
@@ -62,8 +63,10 @@ std::vector<uint8_t> read_checkpoint_file(const std::string& path) {
                             "; resume it with the icedem that wrote it");
     const uint64_t size = r.pod<uint64_t>(), sum = r.pod<uint64_t>();
     const size_t head = sizeof(kMagic) + sizeof(uint32_t) + 2 * sizeof(uint64_t);
-    if (all.size() - head != size) throw CheckpointError(path + ": checkpoint is truncated (damaged)");
-    if (fnv1a(all.data() + head, size) != sum) throw CheckpointError(path + ": checkpoint checksum does not match (damaged)");
+    if (all.size() - head != size)
+      throw CheckpointError(path + ": checkpoint is truncated (damaged)");
+    if (fnv1a(all.data() + head, size) != sum)
+      throw CheckpointError(path + ": checkpoint checksum does not match (damaged)");
     return std::vector<uint8_t>(all.begin() + static_cast<long>(head), all.end());
   } catch (const CheckpointError& e) {
     const std::string msg = e.what();
@@ -82,16 +85,19 @@ void Simulation::save(ByteWriter& w) const {
   w.vec(P.mass), w.vec(P.inertia), w.vec(P.anchor), w.vec(P.flags), w.vec(P.broken);
   const Bonds& B = m.B;
   w.vec(B.i), w.vec(B.j), w.vec(B.state);
-  w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage), w.vec(B.ratio);
+  w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage),
+      w.vec(B.ratio);
   w.vec(B.break_time), w.vec(B.break_mode);
   const PairList& L = m.pairs;
   w.vec(L.i), w.vec(L.j), w.vec(L.shear), w.vec(L.f_on_i), w.vec(L.lever_torque), w.vec(L.start);
-  w.vec(L.incidence.start), w.vec(L.incidence.item), w.vec(L.incidence.first), w.vec(L.pos_at_build);
+  w.vec(L.incidence.start), w.vec(L.incidence.item), w.vec(L.incidence.first),
+      w.vec(L.pos_at_build);
   w.pod(L.skin), w.pod(L.builds);
   w.vec(m.tri_force), w.vec(m.tri_pressure), w.vec(m.tri_sum), w.vec(m.tri_peak);
   w.pod(m.tri_steps), w.pod(m.load);
   w.vec(m.breaks);
-  w.pod(m.broken), w.pod(m.hull_work), w.pod(m.dissipated), w.pod(m.contact_elastic), w.pod(m.wall_elastic);
+  w.pod(m.broken), w.pod(m.hull_work), w.pod(m.dissipated), w.pod(m.contact_elastic),
+      w.pod(m.wall_elastic);
   w.pod(m.boundary_elastic), w.pod(m.released);
   w.pod(m.last_stored), w.pod(m.step_residual), w.pod(m.step_residual_t);
 }
@@ -107,13 +113,16 @@ void Simulation::load(ByteReader& r) {
   r.vec(P.mass), r.vec(P.inertia), r.vec(P.anchor), r.vec(P.flags), r.vec(P.broken);
   Bonds& B = m.B;
   r.vec(B.i), r.vec(B.j), r.vec(B.state);
-  r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage), r.vec(B.ratio);
+  r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage),
+      r.vec(B.ratio);
   r.vec(B.break_time), r.vec(B.break_mode);
   if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
-    throw CheckpointError("the checkpoint was written for a different scene (particle or bond counts differ)");
+    throw CheckpointError(
+        "the checkpoint was written for a different scene (particle or bond counts differ)");
   PairList& L = m.pairs;
   r.vec(L.i), r.vec(L.j), r.vec(L.shear), r.vec(L.f_on_i), r.vec(L.lever_torque), r.vec(L.start);
-  r.vec(L.incidence.start), r.vec(L.incidence.item), r.vec(L.incidence.first), r.vec(L.pos_at_build);
+  r.vec(L.incidence.start), r.vec(L.incidence.item), r.vec(L.incidence.first),
+      r.vec(L.pos_at_build);
   L.skin = r.pod<double>();
   L.builds = r.pod<long long>();
   r.vec(m.tri_force), r.vec(m.tri_pressure), r.vec(m.tri_sum), r.vec(m.tri_peak);

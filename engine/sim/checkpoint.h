@@ -61,7 +61,8 @@ class ByteReader {
   template <class T>
   void vec(std::vector<T>& v) {
     const uint64_t n = pod<uint64_t>();
-    if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw CheckpointError("checkpoint is truncated or damaged");
+    if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T))
+      throw CheckpointError("checkpoint is truncated or damaged");
     v.resize(n);
     if (n) std::memcpy(v.data(), p_, n * sizeof(T));
     p_ += n * sizeof(T);
@@ -77,7 +78,8 @@ class ByteReader {
 
  private:
   void need(uint64_t n) {
-    if (n > static_cast<uint64_t>(end_ - p_)) throw CheckpointError("checkpoint is truncated or damaged");
+    if (n > static_cast<uint64_t>(end_ - p_))
+      throw CheckpointError("checkpoint is truncated or damaged");
   }
   const uint8_t* p_;
   const uint8_t* end_;

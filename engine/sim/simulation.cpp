@@ -447,7 +447,8 @@ Energy Simulation::energy() const {
     e.gravity += m.P.mass[i] * g * (m.P.pos[i].z - lvl);
     if (m.use_water)
       e.buoyancy += m.p.water.density * g *
-                    particle_buoyancy_potential(m.P.radius[i], m.P.volume[i], m.P.cell_height[i], m.P.pos[i].z - lvl);
+                    particle_buoyancy_potential(m.P.radius[i], m.P.volume[i], m.P.cell_height[i],
+                                                m.P.pos[i].z - lvl);
   }
   for (int b = 0; b < m.B.size(); ++b) {
     if (m.B.state[b] == kBroken) continue;

@@ -19,18 +19,18 @@ class ByteReader;
 
 // Global ice load on the hull at one step.
 struct HullLoad {
-  Vec3 force_world;        // N, sum of ice forces on the hull, world frame
-  Vec3 force_ship;         // N, ship frame: x forward, y port, z up
-  double resistance = 0;   // N, force opposing the motion (positive resists)
-  double yaw_moment = 0;   // N m about the ship's vertical axis through its origin
+  Vec3 force_world;       // N, sum of ice forces on the hull, world frame
+  Vec3 force_ship;        // N, ship frame: x forward, y port, z up
+  double resistance = 0;  // N, force opposing the motion (positive resists)
+  double yaw_moment = 0;  // N m about the ship's vertical axis through its origin
 };
 
 // Time step: the stated stable limit and what sets it.
 struct StepLimit {
-  double limit = 0;            // s, largest stable explicit step (see README)
-  double bond_limit = 0;       // s, from the bonded lattice
-  double contact_limit = 0;    // s, from free and wall contacts
-  double damping_factor = 1;   // reduction sqrt(1+z^2)-z for the largest damping ratio
+  double limit = 0;           // s, largest stable explicit step (see README)
+  double bond_limit = 0;      // s, from the bonded lattice
+  double contact_limit = 0;   // s, from free and wall contacts
+  double damping_factor = 1;  // reduction sqrt(1+z^2)-z for the largest damping ratio
 };
 
 class Simulation {
@@ -45,35 +45,35 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  void step();                          // advance one time step dt()
+  void step();  // advance one time step dt()
   // A fixed particle (kFixed) moves at a prescribed velocity (m/s): the loaders of the
   // virtual laboratory. Ignored for a particle that is not fixed.
   void set_velocity(int particle, const Vec3& velocity);
-  double time() const;                  // s
-  double dt() const;                    // s
+  double time() const;  // s
+  double dt() const;    // s
   long long steps() const;
   const StepLimit& step_limit() const;
 
   // Diagnostics after the last step.
-  const HullLoad& hull_load() const;    // instantaneous load of the last step
+  const HullLoad& hull_load() const;  // instantaneous load of the last step
   int bonds_total() const;
-  int removed_at_start() const;         // spheres removed because the hull started inside them
+  int removed_at_start() const;  // spheres removed because the hull started inside them
   int bonds_broken() const;
   int bonds_softening() const;
-  int boundary_released() const;        // boundary particles released where the hull reached them
+  int boundary_released() const;  // boundary particles released where the hull reached them
   const std::vector<BreakEvent>& breaks() const;
-  Energy energy() const;                // computed on demand (O(n))
+  Energy energy() const;  // computed on demand (O(n))
   // Starts a new interval of the ledger's step residuals (Energy::step_residual); the run
   // calls it after each output row.
   void begin_ledger_interval();
   bool diverged(std::string* why) const;  // non-finite state or a particle above the speed limit
 
   // Per-triangle ice load, accumulated since reset_triangle_stats() (N, world frame).
-  const TriMesh& hull_mesh() const;                        // ship frame; empty without a ship
-  const std::vector<double>& triangle_area() const;        // m^2
-  const std::vector<double>& triangle_pressure() const;    // Pa, last step
-  const std::vector<double>& triangle_pressure_sum() const;  // Pa * steps since reset
-  const std::vector<double>& triangle_pressure_peak() const; // Pa since reset
+  const TriMesh& hull_mesh() const;                           // ship frame; empty without a ship
+  const std::vector<double>& triangle_area() const;           // m^2
+  const std::vector<double>& triangle_pressure() const;       // Pa, last step
+  const std::vector<double>& triangle_pressure_sum() const;   // Pa * steps since reset
+  const std::vector<double>& triangle_pressure_peak() const;  // Pa since reset
   long long triangle_stat_steps() const;
   void reset_triangle_stats();
 
@@ -83,21 +83,21 @@ class Simulation {
   double stem_travel(double t) const;   // m the waterline stem has moved past the ice edge
 
   // Geometry the stage detector needs.
-  double bow_length() const;            // m, stem to full beam along the waterline
-  double ice_length() const;            // m
-  double waterline_stem_x() const;      // m, ship frame x of the stem at the water line
+  double bow_length() const;        // m, stem to full beam along the waterline
+  double ice_length() const;        // m
+  double waterline_stem_x() const;  // m, ship frame x of the stem at the water line
 
   // Checkpoints (sim/checkpoint.cpp): the whole dynamic state. load() expects a Simulation
   // built from the same scene; it throws CheckpointError otherwise.
   void save(ByteWriter& w) const;
   void load(ByteReader& r);
 
-  StateView view();                     // read-only view for the renderer
+  StateView view();  // read-only view for the renderer
   const Particles& particles() const;
   const Bonds& bonds() const;
   const Params& params() const;
   const StepTimers& timers() const;
-  double particle_diameter() const;     // m, actual (after fitting whole layers)
+  double particle_diameter() const;  // m, actual (after fitting whole layers)
   int layers() const;
 
  private:

@@ -20,18 +20,19 @@ struct Simulation::Impl {
   CellGrid grid;
   IceCover cover;
   // The parts of the step this scene uses; the rest are never called.
-  bool use_bonds = false, use_contacts = false, use_water = false, use_boundary = false, use_hull = false;
+  bool use_bonds = false, use_contacts = false, use_water = false, use_boundary = false,
+       use_hull = false;
 
   HullGeometry hull;
   HullContactScratch hs;
-  std::vector<Vec3> hull_world;           // 3 per triangle, refreshed by view()
-  std::vector<double> tri_force;          // normal ice force on each triangle, last step (N)
+  std::vector<Vec3> hull_world;   // 3 per triangle, refreshed by view()
+  std::vector<double> tri_force;  // normal ice force on each triangle, last step (N)
   std::vector<double> tri_pressure, tri_sum, tri_peak;  // Pa
   long long tri_steps = 0;
-  double stem_x = 0;        // ship frame x of the waterline stem (m)
-  double bow_len = 0;       // m, stem to full beam at the waterline
-  Vec3 origin0;             // ship origin at t = 0 (m)
-  int removed_at_start = 0; // spheres removed because the hull started on them
+  double stem_x = 0;         // ship frame x of the waterline stem (m)
+  double bow_len = 0;        // m, stem to full beam at the waterline
+  Vec3 origin0;              // ship origin at t = 0 (m)
+  int removed_at_start = 0;  // spheres removed because the hull started on them
 
   double t = 0, dt = 0;
   long long steps = 0;
@@ -40,14 +41,14 @@ struct Simulation::Impl {
   HullLoad load;
   std::vector<BreakEvent> breaks;
   int broken = 0;
-  int released = 0;         // boundary particles released where the hull reached them
+  int released = 0;  // boundary particles released where the hull reached them
   double hull_work = 0, dissipated = 0, contact_elastic = 0, wall_elastic = 0, boundary_elastic = 0;
   // The step's own books, per part (sim/energy.h): what compute_forces found this step...
   struct StepBooks {
     double stored = 0, dissipated = 0, work = 0;  // J
   };
   StepBooks books[kLedgerParts];
-  double hull_step_work = 0;                  // J the hull did this step
+  double hull_step_work = 0;  // J the hull did this step
   // ...and what close_books keeps between steps: the stored energies of the last step (the
   // last entry is the kinetic energy) and the largest residuals since the interval began.
   double last_stored[kLedgerParts + 1] = {};
@@ -56,7 +57,7 @@ struct Simulation::Impl {
 
   ShipPose pose(double time) const;
   void compute_forces();
-  double kick(double h);   // returns the kinetic energy after the kick (J)
+  double kick(double h);  // returns the kinetic energy after the kick (J)
   void close_books(double kinetic, bool first);
   void init(const TriMesh* hull_mesh);
 };

@@ -4,10 +4,20 @@
 
 namespace icedem {
 
-enum class Part { kNeighbour, kContacts, kBonds, kHull, kWater, kBoundary, kIntegrate, kOutput, kCount };
+enum class Part {
+  kNeighbour,
+  kContacts,
+  kBonds,
+  kHull,
+  kWater,
+  kBoundary,
+  kIntegrate,
+  kOutput,
+  kCount
+};
 inline const char* part_name(Part p) {
-  static const char* names[] = {"neighbour_search", "contacts", "bonds",     "hull_contact",
-                                "water",            "boundary", "integration", "output"};
+  static const char* names[] = {"neighbour_search", "contacts",    "bonds", "hull_contact", "water",
+                                "boundary",         "integration", "output"};
   return names[static_cast<int>(p)];
 }
 

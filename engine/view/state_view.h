@@ -9,18 +9,18 @@
 namespace icedem {
 
 struct StateView {
-  double time = 0;                    // simulated time (s)
-  double water_level = 0;             // z of the free surface (m)
+  double time = 0;         // simulated time (s)
+  double water_level = 0;  // z of the free surface (m)
   bool has_water = false;
 
   // Particles (n_particles entries each).
   int n_particles = 0;
-  const Vec3* position = nullptr;     // centre (m), world frame: x forward, y port, z up
-  const double* radius = nullptr;     // m
-  const Vec3* velocity = nullptr;     // m/s
-  const float* damage = nullptr;      // largest damage of the particle's bonds (0..1)
-  const int32_t* broken = nullptr;    // number of the particle's bonds that have broken
-  const float* stress = nullptr;      // largest bond stress ratio sigma/sigma_c (1 = onset)
+  const Vec3* position = nullptr;   // centre (m), world frame: x forward, y port, z up
+  const double* radius = nullptr;   // m
+  const Vec3* velocity = nullptr;   // m/s
+  const float* damage = nullptr;    // largest damage of the particle's bonds (0..1)
+  const int32_t* broken = nullptr;  // number of the particle's bonds that have broken
+  const float* stress = nullptr;    // largest bond stress ratio sigma/sigma_c (1 = onset)
 
   // Bonds (n_bonds entries each). End points index the particle arrays.
   int n_bonds = 0;
@@ -32,10 +32,10 @@ struct StateView {
 
   // Hull: n_triangles triangles, three world-frame vertices each (3 * n_triangles).
   int n_triangles = 0;
-  const Vec3* hull_vertices = nullptr;      // m
+  const Vec3* hull_vertices = nullptr;        // m
   const double* triangle_pressure = nullptr;  // current ice pressure on each triangle (Pa)
-  Vec3 ship_position;                 // ship origin (keel, midships, centre line), world (m)
-  double ship_heading = 0;            // rad, 0 = +x, counter-clockwise from above
+  Vec3 ship_position;       // ship origin (keel, midships, centre line), world (m)
+  double ship_heading = 0;  // rad, 0 = +x, counter-clockwise from above
 };
 
 }  // namespace icedem

@@ -14,8 +14,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string base = "/tmp/icedem-fuzz-mesh-" + std::to_string(getpid());
   std::string ext = ".obj";
-  if (size >= 3 && std::memcmp(data, "ply", 3) == 0) ext = ".ply";
-  else if (size >= 5 && std::memcmp(data, "solid", 5) == 0) ext = ".stl";
+  if (size >= 3 && std::memcmp(data, "ply", 3) == 0)
+    ext = ".ply";
+  else if (size >= 5 && std::memcmp(data, "solid", 5) == 0)
+    ext = ".stl";
   else if (size >= 84) {
     uint32_t n = 0;
     std::memcpy(&n, data + 80, 4);
@@ -23,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   // Known endless loop in assimp's PLY header parser (tests/fuzz/mesh/known-bad): skip.
   if (ext == ".ply" && !std::getenv("ICEDEM_FUZZ_PLY_HANGS") &&
-      std::string(reinterpret_cast<const char*>(data), size).find("end_header") == std::string::npos)
+      std::string(reinterpret_cast<const char*>(data), size).find("end_header") ==
+          std::string::npos)
     return 0;
   const std::string path = base + ext;
   if (FILE* f = std::fopen(path.c_str(), "wb")) {

@@ -12,9 +12,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Known slowness (tests/fuzz/scene/slow-long-unknown-key.toml): an unknown key of L bytes
   // costs O(L x total key length) in unknown_key_message. Skip lines over 4 KiB unless
   // ICEDEM_FUZZ_LONG_KEYS is set, so libFuzzer looks for other problems.
-  // Known: a NUL byte (or "[@]": any non-key character) in a table header trips TOML_ASSERT_ASSUME in toml++ 3.3.0's
-  // parse_key (abort without NDEBUG; __builtin_assume, i.e. undefined behaviour, with clang
-  // and NDEBUG). tests/fuzz/scene/known-bad/. Skipped unless ICEDEM_FUZZ_NUL is set.
+  // Known: a NUL byte (or "[@]": any non-key character) in a table header trips TOML_ASSERT_ASSUME
+  // in toml++ 3.3.0's parse_key (abort without NDEBUG; __builtin_assume, i.e. undefined behaviour,
+  // with clang and NDEBUG). tests/fuzz/scene/known-bad/. Skipped unless ICEDEM_FUZZ_NUL is set.
   if (!std::getenv("ICEDEM_FUZZ_NUL"))
     for (size_t k = 0; k < size; ++k)
       if (data[k] == 0) return 0;
@@ -38,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Also as a --set value.
   try {
     icedem::Params p;
-    icedem::apply_override(p, "ice.thickness=" + std::string(reinterpret_cast<const char*>(data), size));
+    icedem::apply_override(
+        p, "ice.thickness=" + std::string(reinterpret_cast<const char*>(data), size));
   } catch (const icedem::SceneError& e) {
     if (std::string(e.what()).empty()) std::abort();
   }

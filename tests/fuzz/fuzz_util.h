@@ -1,8 +1,9 @@
 // Shared by tests/test_fuzz_scene.cpp and tests/test_fuzz_mesh.cpp: a deterministic
 // mutator (byte flips, insertions, deletions, truncation, splicing, huge numbers,
 // NaN/inf, deep nesting, very long lines) and a runner that feeds one input to a reader
-// in a forked child, so a crash, a hang (its CPU-time budget spent) or a huge allocation (address-space
-// limit, not under AddressSanitizer) shows up as an outcome instead of killing the suite.
+// in a forked child, so a crash, a hang (its CPU-time budget spent) or a huge allocation
+// (address-space limit, not under AddressSanitizer) shows up as an outcome instead of killing the
+// suite.
 #pragma once
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -13,10 +14,10 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -92,22 +93,49 @@ class Mutator {
   size_t number_at(const std::string& s) {
     std::vector<size_t> starts;
     for (size_t i = 0; i < s.size(); ++i)
-      if (std::isdigit(static_cast<unsigned char>(s[i])) && (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1])) ))
+      if (std::isdigit(static_cast<unsigned char>(s[i])) &&
+          (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]))))
         starts.push_back(i);
     return starts.empty() ? below(s.size() + 1) : starts[below(starts.size())];
   }
 
   std::string mutate(std::string& s) {
-    static const char* kNumbers[] = {"nan", "-nan", "inf", "-inf", "+inf", "1e308", "1e309", "-1e309",
-                                     "4.9e-324", "1e-400", "0", "-0", "-0.0", "9223372036854775807",
-                                     "9223372036854775808", "-9223372036854775809", "18446744073709551616",
-                                     "99999999999999999999999999999999999999", "0x7fffffffffffffff", "1__0",
-                                     "0.", ".5", "1e", "2147483648", "-2147483649", "4294967296", "1e+99999",
-                                     "NaN", "Infinity", "3.4028235e38", "1.0e-45"};
+    static const char* kNumbers[] = {"nan",
+                                     "-nan",
+                                     "inf",
+                                     "-inf",
+                                     "+inf",
+                                     "1e308",
+                                     "1e309",
+                                     "-1e309",
+                                     "4.9e-324",
+                                     "1e-400",
+                                     "0",
+                                     "-0",
+                                     "-0.0",
+                                     "9223372036854775807",
+                                     "9223372036854775808",
+                                     "-9223372036854775809",
+                                     "18446744073709551616",
+                                     "99999999999999999999999999999999999999",
+                                     "0x7fffffffffffffff",
+                                     "1__0",
+                                     "0.",
+                                     ".5",
+                                     "1e",
+                                     "2147483648",
+                                     "-2147483649",
+                                     "4294967296",
+                                     "1e+99999",
+                                     "NaN",
+                                     "Infinity",
+                                     "3.4028235e38",
+                                     "1.0e-45"};
     switch (below(12)) {
       case 0: {  // flip bits
         if (s.empty()) return "flip(empty)";
-        for (size_t k = 0, n = 1 + below(8); k < n; ++k) s[below(s.size())] ^= static_cast<char>(1u << below(8));
+        for (size_t k = 0, n = 1 + below(8); k < n; ++k)
+          s[below(s.size())] ^= static_cast<char>(1u << below(8));
         return "flip";
       }
       case 1: {  // random bytes
@@ -117,7 +145,8 @@ class Mutator {
         return "insert-bytes";
       }
       case 2: {  // a token of the format
-        s.insert(below(s.size() + 1), tokens_.empty() ? std::string("\n") : tokens_[below(tokens_.size())]);
+        s.insert(below(s.size() + 1),
+                 tokens_.empty() ? std::string("\n") : tokens_[below(tokens_.size())]);
         return "insert-token";
       }
       case 3: {  // delete a range
@@ -139,17 +168,21 @@ class Mutator {
       case 6: {  // replace a number by a huge / tiny / non-finite one
         const size_t at = number_at(s);
         size_t e = at;
-        while (e < s.size() && (std::isalnum(static_cast<unsigned char>(s[e])) || s[e] == '.' || s[e] == '-' || s[e] == '+' || s[e] == '_')) ++e;
+        while (e < s.size() && (std::isalnum(static_cast<unsigned char>(s[e])) || s[e] == '.' ||
+                                s[e] == '-' || s[e] == '+' || s[e] == '_'))
+          ++e;
         s.replace(at, e - at, kNumbers[below(sizeof kNumbers / sizeof *kNumbers)]);
         return "number";
       }
       case 7: {  // deep nesting
         const size_t depth = 1 + below(20000);
         const size_t kind = below(3);
-        const std::string open = kind == 0 ? "[" : (kind == 1 ? "{a=" : "[["), close = kind == 0 ? "]" : (kind == 1 ? "}" : "]]");
+        const std::string open = kind == 0 ? "[" : (kind == 1 ? "{a=" : "[["),
+                          close = kind == 0 ? "]" : (kind == 1 ? "}" : "]]");
         std::string nest = "\nx = ";
         for (size_t k = 0; k < depth; ++k) nest += open;
-        if (below(2)) for (size_t k = 0; k < depth; ++k) nest += close;
+        if (below(2))
+          for (size_t k = 0; k < depth; ++k) nest += close;
         s.insert(below(s.size() + 1), nest + "\n");
         return "nest" + std::to_string(depth);
       }
@@ -167,8 +200,10 @@ class Mutator {
         return "dup";
       }
       case 10: {  // interesting bytes
-        static const char kBytes[] = {'\0', '\r', '\n', '\t', '\x7f', '\xff', '\xc3', '\x80', '"', '\'', '\\', '#', '='};
-        for (size_t k = 0, n = 1 + below(4); k < n; ++k) s.insert(below(s.size() + 1), 1, kBytes[below(sizeof kBytes)]);
+        static const char kBytes[] = {'\0',   '\r', '\n', '\t', '\x7f', '\xff', '\xc3',
+                                      '\x80', '"',  '\'', '\\', '#',    '='};
+        for (size_t k = 0, n = 1 + below(4); k < n; ++k)
+          s.insert(below(s.size() + 1), 1, kBytes[below(sizeof kBytes)]);
         return "bytes";
       }
       default: {  // swap two lines
@@ -186,17 +221,32 @@ class Mutator {
 };
 
 // What happened to one input.
-enum class Outcome { kAccepted, kRejected, kEmptyMessage, kOtherException, kCrash, kHang, kOutOfMemory };
+enum class Outcome {
+  kAccepted,
+  kRejected,
+  kEmptyMessage,
+  kOtherException,
+  kCrash,
+  kHang,
+  kOutOfMemory
+};
 
 inline const char* outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::kAccepted: return "accepted";
-    case Outcome::kRejected: return "rejected with a message";
-    case Outcome::kEmptyMessage: return "rejected with an EMPTY message";
-    case Outcome::kOtherException: return "threw an exception of another type";
-    case Outcome::kCrash: return "CRASHED";
-    case Outcome::kHang: return "HUNG";
-    case Outcome::kOutOfMemory: return "needed too much memory";
+    case Outcome::kAccepted:
+      return "accepted";
+    case Outcome::kRejected:
+      return "rejected with a message";
+    case Outcome::kEmptyMessage:
+      return "rejected with an EMPTY message";
+    case Outcome::kOtherException:
+      return "threw an exception of another type";
+    case Outcome::kCrash:
+      return "CRASHED";
+    case Outcome::kHang:
+      return "HUNG";
+    case Outcome::kOutOfMemory:
+      return "needed too much memory";
   }
   return "?";
 }
@@ -224,10 +274,12 @@ inline double cpu_seconds() {
 // Runs `body` in a forked child. body returns 0 accepted, 1 rejected with a message,
 // 2 empty message, 3 other exception. The child is killed after `seconds` and limited to
 // `max_bytes` of address space (0 = no limit; ignored under AddressSanitizer).
-inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, unsigned long long max_bytes) {
+inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds,
+                            unsigned long long max_bytes) {
   std::fflush(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) return body() == 0 ? Outcome::kAccepted : Outcome::kRejected;  // cannot fork: run here
+  if (pid < 0)
+    return body() == 0 ? Outcome::kAccepted : Outcome::kRejected;  // cannot fork: run here
   if (pid == 0) {
     arm_time_budget(seconds);
 #if !defined(__SANITIZE_ADDRESS__)
@@ -253,15 +305,24 @@ inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, 
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (std::getenv("ICEDEM_FUZZ_DEBUG")) std::fprintf(stderr, "child status %d signaled %d sig %d exit %d\n", status, WIFSIGNALED(status), WIFSIGNALED(status) ? WTERMSIG(status) : 0, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  if (std::getenv("ICEDEM_FUZZ_DEBUG"))
+    std::fprintf(stderr, "child status %d signaled %d sig %d exit %d\n", status,
+                 WIFSIGNALED(status), WIFSIGNALED(status) ? WTERMSIG(status) : 0,
+                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   if (WIFSIGNALED(status)) return hung(status) ? Outcome::kHang : Outcome::kCrash;
   switch (WEXITSTATUS(status)) {
-    case 10: return Outcome::kAccepted;
-    case 11: return Outcome::kRejected;
-    case 12: return Outcome::kEmptyMessage;
-    case 13: return Outcome::kOtherException;
-    case 14: return Outcome::kOutOfMemory;
-    default: return Outcome::kCrash;  // a sanitizer report or an abort by exit code
+    case 10:
+      return Outcome::kAccepted;
+    case 11:
+      return Outcome::kRejected;
+    case 12:
+      return Outcome::kEmptyMessage;
+    case 13:
+      return Outcome::kOtherException;
+    case 14:
+      return Outcome::kOutOfMemory;
+    default:
+      return Outcome::kCrash;  // a sanitizer report or an abort by exit code
   }
 }
 
@@ -270,8 +331,9 @@ inline Outcome run_isolated(const std::function<int()>& body, unsigned seconds, 
 // on one input) the parent knows the input, records it and starts a new child after it.
 // body returns 0 accepted, 1 rejected with a message, 2 empty message, 3 other exception.
 // `seconds_out`, when given, receives each input's CPU time (s).
-inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>& body, unsigned seconds,
-                                      unsigned long long max_bytes, std::vector<double>* seconds_out = nullptr) {
+inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>& body,
+                                      unsigned seconds, unsigned long long max_bytes,
+                                      std::vector<double>* seconds_out = nullptr) {
   std::vector<Outcome> out(n, Outcome::kCrash);
   if (seconds_out) seconds_out->assign(n, 0.0);
   size_t start = 0;
@@ -325,11 +387,21 @@ inline std::vector<Outcome> run_batch(size_t n, const std::function<int(size_t)>
       if (have != sizeof msg) break;
       if (seconds_out) std::memcpy(&(*seconds_out)[k], msg + 1, sizeof(double));
       switch (msg[0]) {
-        case 10: out[k] = Outcome::kAccepted; break;
-        case 11: out[k] = Outcome::kRejected; break;
-        case 12: out[k] = Outcome::kEmptyMessage; break;
-        case 14: out[k] = Outcome::kOutOfMemory; break;
-        default: out[k] = Outcome::kOtherException; break;
+        case 10:
+          out[k] = Outcome::kAccepted;
+          break;
+        case 11:
+          out[k] = Outcome::kRejected;
+          break;
+        case 12:
+          out[k] = Outcome::kEmptyMessage;
+          break;
+        case 14:
+          out[k] = Outcome::kOutOfMemory;
+          break;
+        default:
+          out[k] = Outcome::kOtherException;
+          break;
       }
       ++k;
     }

@@ -1,11 +1,11 @@
 // Helpers shared by the render tests: images, projection of world points, processes.
 #pragma once
+#include <sys/wait.h>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "render/camera.h"

@@ -172,12 +172,12 @@ TEST(Gui, ScriptDrivesEveryControlAndTheStateFollows) {
 // A run that diverges stops and says why. With the hull started at the ice edge
 // (ship.start_gap = 0) and run.speed_limit = 0.05 m/s, the quick scene's ice passes the limit
 // by t = 0.100 s (`icedem run` with the same keys exits 3 there, at its row check after step 1001;
-// 0.080 s before issue 13 gave the spheres their cells' mass, which the hull accelerates more slowly). The
-// log then reads paused with the reason, and the screenshot carries the banner, drawn in (120, 20,
-// 20) at 92 % over the scene; the control run, the same without the limit, has almost none of that
-// red. The 480 x 320 window gets at least a 300 x 40 px banner, so 5000 px is a safe floor. The
-// screenshot waits for the 1500 steps (a script action waits for the steps before it), then two
-// frames for their snapshot to be drawn.
+// 0.080 s before issue 13 gave the spheres their cells' mass, which the hull accelerates more
+// slowly). The log then reads paused with the reason, and the screenshot carries the banner, drawn
+// in (120, 20, 20) at 92 % over the scene; the control run, the same without the limit, has almost
+// none of that red. The 480 x 320 window gets at least a 300 x 40 px banner, so 5000 px is a safe
+// floor. The screenshot waits for the 1500 steps (a script action waits for the steps before it),
+// then two frames for their snapshot to be drawn.
 int banner_pixels(const test::Image& im) {
   int n = 0;
   for (int y = 0; y < im.h; ++y)
@@ -199,8 +199,7 @@ TEST(Gui, ADivergedRunStopsAndItsBannerSaysWhy) {
     const fs::path shot =
         fs::temp_directory_path() / ("icedem_gui_diverge" + std::to_string(diverge) + ".png");
     fs::remove(shot);
-    const std::string script =
-        "pause; step 1500; wait 2; screenshot " + shot.string() + "; wait 2";
+    const std::string script = "pause; step 1500; wait 2; screenshot " + shot.string() + "; wait 2";
     const int rc = test::run(kXvfb + gui.string() + " " + scene + " --set ship.start_gap=0" +
                                  (diverge ? " --set run.speed_limit=0.05" : "") +
                                  " --size 480x320 --view top --threads 2 --script '" + script + "'",

@@ -32,16 +32,19 @@ TEST(RenderCommand, HelpListsEveryOptionWithItsDefault) {
 
 TEST(RenderCommand, UnknownViewListsTheValidOnes) {
   std::string out;
-  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("view") + " --view sideways", &out), 2);
+  EXPECT_EQ(
+      run(kBin + " render " + kScene + " --out " + tmp_dir("view") + " --view sideways", &out), 2);
   EXPECT_NE(out.find("sideways"), std::string::npos) << out;
   EXPECT_NE(out.find("overview, bow, top, side, under"), std::string::npos) << out;
 }
 
 TEST(RenderCommand, SizeZeroOrBeyondOsmesaIsRefused) {
   std::string out;
-  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("size") + " --size 0x100", &out), 2);
+  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("size") + " --size 0x100", &out),
+            2);
   EXPECT_NE(out.find("out of range"), std::string::npos) << out;
-  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("size") + " --size 20000x100", &out), 2);
+  EXPECT_EQ(
+      run(kBin + " render " + kScene + " --out " + tmp_dir("size") + " --size 20000x100", &out), 2);
   EXPECT_NE(out.find("16384"), std::string::npos) << out;
   EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("size") + " --size big", &out), 2);
   EXPECT_NE(out.find("WIDTHxHEIGHT"), std::string::npos) << out;
@@ -53,16 +56,24 @@ TEST(RenderCommand, UnwritableOutputFolderIsRefused) {
   EXPECT_NE(out.find("/proc/icedem-cannot-write"), std::string::npos) << out;
   // A file where the folder should be.
   const std::string f = tmp_dir("file");
-  { std::FILE* fp = std::fopen(f.c_str(), "w"); ASSERT_TRUE(fp); std::fclose(fp); }
+  {
+    std::FILE* fp = std::fopen(f.c_str(), "w");
+    ASSERT_TRUE(fp);
+    std::fclose(fp);
+  }
   EXPECT_EQ(run(kBin + " render " + kScene + " --out " + f, &out), 2);
   fs::remove(f);
 }
 
 TEST(RenderCommand, MissingSceneAndBadKeyAreBadInput) {
   std::string out;
-  EXPECT_EQ(run(kBin + " render /nonexistent/scene.toml --out " + tmp_dir("scene"), &out), 2) << out;
-  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("scene") + " --set ice.nope=1", &out), 2) << out;
-  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("scene") + " --fps 0", &out), 2) << out;
+  EXPECT_EQ(run(kBin + " render /nonexistent/scene.toml --out " + tmp_dir("scene"), &out), 2)
+      << out;
+  EXPECT_EQ(
+      run(kBin + " render " + kScene + " --out " + tmp_dir("scene") + " --set ice.nope=1", &out), 2)
+      << out;
+  EXPECT_EQ(run(kBin + " render " + kScene + " --out " + tmp_dir("scene") + " --fps 0", &out), 2)
+      << out;
 }
 
 TEST(RenderCommand, WritesFramesOfTheRequestedSizeWithoutADisplay) {
@@ -99,11 +110,13 @@ TEST(RenderCommand, ReportsTheShareOfWallTimeSpentOnPhysicsDrawingAndPng) {
       << out;
   const auto at = out.find("wall time ");
   ASSERT_NE(at, std::string::npos) << out;
-  double total = 0, phys = 0, phys_pc = 0, draw = 0, draw_pc = 0, per_frame = 0, png = 0, png_pc = 0;
-  ASSERT_EQ(std::sscanf(out.c_str() + at,
-                        "wall time %lf s: physics %lf s (%lf%%), drawing %lf s (%lf%%, %lf ms per frame), "
-                        "PNG encoding and writing %lf s (%lf%%)",
-                        &total, &phys, &phys_pc, &draw, &draw_pc, &per_frame, &png, &png_pc),
+  double total = 0, phys = 0, phys_pc = 0, draw = 0, draw_pc = 0, per_frame = 0, png = 0,
+         png_pc = 0;
+  ASSERT_EQ(std::sscanf(
+                out.c_str() + at,
+                "wall time %lf s: physics %lf s (%lf%%), drawing %lf s (%lf%%, %lf ms per frame), "
+                "PNG encoding and writing %lf s (%lf%%)",
+                &total, &phys, &phys_pc, &draw, &draw_pc, &per_frame, &png, &png_pc),
             8)
       << out;
   EXPECT_NEAR(phys + draw + png, total, 0.015) << "printed to 0.01 s";
@@ -111,7 +124,8 @@ TEST(RenderCommand, ReportsTheShareOfWallTimeSpentOnPhysicsDrawingAndPng) {
   EXPECT_GT(phys, 0);
   EXPECT_GT(draw, 0);
   // Three frames (t = 0, 0.05, 0.1 s); drawing is printed to 0.01 s and per frame to 1 ms.
-  EXPECT_NEAR(per_frame, 1e3 * draw / 3, 1e3 * 0.005 / 3 + 0.5) << "three frames: t = 0, 0.05, 0.1 s";
+  EXPECT_NEAR(per_frame, 1e3 * draw / 3, 1e3 * 0.005 / 3 + 0.5)
+      << "three frames: t = 0, 0.05, 0.1 s";
   fs::remove_all(dir);
 }
 

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 // kSphere is the centre of a top-layer sphere near the middle of the sheet.
 const Vec3 kSphere{6.15, 0.15, 0.0};
 
-SyntheticScene small_scene(bool damaged) { return make_synthetic(40, 20, 2, 0.15, 6.0, damaged); }
+SyntheticScene small_scene(bool damaged) {
+  return make_synthetic(40, 20, 2, 0.15, 6.0, damaged);
+}
 
 Image render(const StateView& v, const Camera& cam, const RenderOptions& opt, int w, int h) {
   std::string err;
@@ -38,7 +40,8 @@ Image render(const StateView& v, const Camera& cam, const RenderOptions& opt, in
   if (const char* dir = std::getenv("ICEDEM_RENDER_TEST_DUMP")) {
     static int n = 0;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    write_png(std::string(dir) + "/" + info->name() + "_" + std::to_string(n++) + ".png", w, h, im.px, &err);
+    write_png(std::string(dir) + "/" + info->name() + "_" + std::to_string(n++) + ".png", w, h,
+              im.px, &err);
   }
   return im;
 }
@@ -49,8 +52,12 @@ Camera view_of(const StateView& v, const std::string& name, int w, int h) {
   return cam;
 }
 
-bool is_ice(const std::array<int, 3>& c) { return c[0] > 170 && c[1] > 170 && c[2] > 170; }
-bool is_water(const std::array<int, 3>& c) { return c[2] > c[0] + 30 && c[0] < 90; }
+bool is_ice(const std::array<int, 3>& c) {
+  return c[0] > 170 && c[1] > 170 && c[2] > 170;
+}
+bool is_water(const std::array<int, 3>& c) {
+  return c[2] > c[0] + 30 && c[0] < 90;
+}
 bool is_hull_topside(const std::array<int, 3>& c) {
   // Painted grey-blue: dark, with blue a little above red.
   return c[0] < 140 && c[2] >= c[0] && !is_water(c);
@@ -73,14 +80,16 @@ TEST(RenderOffscreen, TopViewPutsIceHullAndWaterWhereTheCameraDoes) {
   int x, y;
   // A sphere in the middle of the ice sheet.
   ASSERT_TRUE(test::project(cam, w, h, kSphere, &x, &y));
-  EXPECT_TRUE(is_ice(im.at(x, y))) << x << "," << y << " " << im.at(x, y)[0] << " " << im.at(x, y)[1] << " "
-                                    << im.at(x, y)[2];
+  EXPECT_TRUE(is_ice(im.at(x, y)))
+      << x << "," << y << " " << im.at(x, y)[0] << " " << im.at(x, y)[1] << " " << im.at(x, y)[2];
   // Deck of the hull, midships: 3 m aft of the stem at x = 0.
   ASSERT_TRUE(test::project(cam, w, h, {-3.5, 0.0, 0.2}, &x, &y));
-  EXPECT_TRUE(is_hull_topside(im.at(x, y))) << im.at(x, y)[0] << " " << im.at(x, y)[1] << " " << im.at(x, y)[2];
+  EXPECT_TRUE(is_hull_topside(im.at(x, y)))
+      << im.at(x, y)[0] << " " << im.at(x, y)[1] << " " << im.at(x, y)[2];
   // Open water beside the ship, well off the ice.
   ASSERT_TRUE(test::project(cam, w, h, {-3.5, 2.6, 0.0}, &x, &y));
-  EXPECT_TRUE(is_water(im.at(x, y))) << im.at(x, y)[0] << " " << im.at(x, y)[1] << " " << im.at(x, y)[2];
+  EXPECT_TRUE(is_water(im.at(x, y)))
+      << im.at(x, y)[0] << " " << im.at(x, y)[1] << " " << im.at(x, y)[2];
   // The ship is left of the ice: +x runs to the right in the top view.
   int xs, xi;
   ASSERT_TRUE(test::project(cam, w, h, {-3.0, 0, 0}, &xs, &y));
@@ -142,14 +151,15 @@ TEST(RenderOffscreen, MatchesGoldenImage) {
   const int w = 256, h = 160;
   RenderOptions opt;
   const Image im = render(v, view_of(v, "overview", w, h), opt, w, h);
-  const std::string golden = std::string(ICEDEM_SOURCE_DIR) + "/tests/render/golden/synthetic_overview.png";
+  const std::string golden =
+      std::string(ICEDEM_SOURCE_DIR) + "/tests/render/golden/synthetic_overview.png";
   if (std::getenv("ICEDEM_UPDATE_GOLDEN")) {
     std::string err;
     ASSERT_TRUE(write_png(golden, w, h, im.px, &err)) << err;
   }
   Image g;
-  ASSERT_TRUE(read_png(golden, &g.w, &g.h, &g.px)) << "missing " << golden
-                                                   << " (run with ICEDEM_UPDATE_GOLDEN=1 to write it)";
+  ASSERT_TRUE(read_png(golden, &g.w, &g.h, &g.px))
+      << "missing " << golden << " (run with ICEDEM_UPDATE_GOLDEN=1 to write it)";
   ASSERT_EQ(g.w, w);
   ASSERT_EQ(g.h, h);
   double sum = 0;
@@ -197,7 +207,8 @@ TEST(Plot, RendersLogLogPlotToPng) {
     for (int x = 0; x < im.w; ++x) {
       const auto c = im.at(x, y);
       if (c[0] + c[1] + c[2] < 300) ++dark;
-      if (std::abs(c[0] - 31) < 25 && std::abs(c[1] - 119) < 25 && std::abs(c[2] - 180) < 25) ++blue;
+      if (std::abs(c[0] - 31) < 25 && std::abs(c[1] - 119) < 25 && std::abs(c[2] - 180) < 25)
+        ++blue;
     }
   EXPECT_GT(dark, 500);
   EXPECT_GT(blue, 100);

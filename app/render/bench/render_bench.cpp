@@ -25,18 +25,24 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--n") n = std::stoi(next());
-    else if (a == "--size") std::sscanf(next().c_str(), "%dx%d", &w, &h);
-    else if (a == "--frames") frames = std::stoi(next());
-    else if (a == "--view") view_name = next();
-    else if (a == "--out") out = next();
-    else if (a == "--msaa") msaa = true;
-    else if (a == "--no-overlay") overlay = false;
+    if (a == "--n")
+      n = std::stoi(next());
+    else if (a == "--size")
+      std::sscanf(next().c_str(), "%dx%d", &w, &h);
+    else if (a == "--frames")
+      frames = std::stoi(next());
+    else if (a == "--view")
+      view_name = next();
+    else if (a == "--out")
+      out = next();
+    else if (a == "--msaa")
+      msaa = true;
+    else if (a == "--no-overlay")
+      overlay = false;
     else if (a == "--bonds") {
       const std::string b = next();
       bonds = b == "none" ? BondMode::kNone : b == "all" ? BondMode::kAll : BondMode::kDamaged;
-    }
-    else {
+    } else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
     }
@@ -73,9 +79,11 @@ int main(int argc, char** argv) {
     if (f > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("%d spheres, %d bonds, %dx%d, view %s, msaa %s: median %.1f ms (min %.1f, max %.1f) over %d frames\n",
-              v.n_particles, v.n_bonds, w, h, view_name.c_str(), msaa ? "4x" : "off",
-              ms[ms.size() / 2], ms.front(), ms.back(), frames);
+  std::printf(
+      "%d spheres, %d bonds, %dx%d, view %s, msaa %s: median %.1f ms (min %.1f, max %.1f) over %d "
+      "frames\n",
+      v.n_particles, v.n_bonds, w, h, view_name.c_str(), msaa ? "4x" : "off", ms[ms.size() / 2],
+      ms.front(), ms.back(), frames);
   if (!out.empty()) {
     canvas->begin();
     const FrameInfo info = canvas->draw_scene(v, cam, opt);
