@@ -5,7 +5,7 @@ PACKAGES=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libassimp-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
-  xvfb xauth
+  xvfb xauth clang-format
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -33,3 +33,9 @@ if(ICEDEM_FRONTEND AND ICEDEM_RENDER_TESTS)
   gtest_discover_tests(icedem_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
     ENVIRONMENT "${ICEDEM_TEST_ENV}")
 endif()
+
+# Every C++ source follows the checked-in .clang-format (clang-format 14, Debian 12's).
+find_program(ICEDEM_CLANG_FORMAT NAMES clang-format clang-format-14)
+add_test(NAME Format.EverySourceFileFollowsTheCheckedInClangFormat
+  COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${ICEDEM_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.cmake)
