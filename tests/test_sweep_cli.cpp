@@ -180,6 +180,41 @@ TEST(SweepReference, HullDimensionsComeFromTheMeshWaterline) {
   EXPECT_GT(r.riska_N, 0);
 }
 
+// A case that gives the ice by its measured properties is compared with Lindqvist for that
+// ice: the reference must equal Lindqvist's formula evaluated at the case's sigma_f and E,
+// whatever the sweep's --sigma-f / --ice-modulus say. Lindqvist's bending term grows with
+// sigma_f and falls with E (through sqrt(E) in its characteristic length), so the stronger,
+// softer ice of this case must also give more than the flags' ice.
+TEST(SweepReference, LindqvistTakesTheCasesMeasuredIceOverTheFlags) {
+  Params p;
+  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
+  p.ship.draft = 0.9;
+  p.ship.speed = 1.5;
+  p.ice.thickness = 0.4;
+  ReferenceAssumptions flags;  // 0.5 MPa, 2 GPa
+  const Reference assumed = reference_resistance(p, flags);
+  ASSERT_TRUE(assumed.ok) << assumed.error;
+  EXPECT_FALSE(assumed.ice_from_scene);
+  EXPECT_EQ(assumed.flexural_strength_pa, flags.flexural_strength_pa);
+  EXPECT_EQ(assumed.youngs_modulus_pa, flags.youngs_modulus_pa);
+
+  p.ice.flexural_strength = 0.8e6;
+  p.ice.youngs_modulus = 1.0e9;
+  const Reference measured = reference_resistance(p, flags);
+  ASSERT_TRUE(measured.ok) << measured.error;
+  EXPECT_TRUE(measured.ice_from_scene);
+  EXPECT_EQ(measured.flexural_strength_pa, 0.8e6);
+  EXPECT_EQ(measured.youngs_modulus_pa, 1.0e9);
+  ReferenceAssumptions same_as_scene;
+  same_as_scene.flexural_strength_pa = 0.8e6;
+  same_as_scene.youngs_modulus_pa = 1.0e9;
+  p.ice.flexural_strength = p.ice.youngs_modulus = 0;
+  const Reference direct = reference_resistance(p, same_as_scene);
+  EXPECT_EQ(measured.lindqvist_N, direct.lindqvist_N);
+  EXPECT_GT(measured.lindqvist_N, assumed.lindqvist_N);
+  EXPECT_EQ(measured.riska_N, assumed.riska_N);  // Riska's regression has no ice strength
+}
+
 }  // namespace
 }  // namespace icedem::cli
 

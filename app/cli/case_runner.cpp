@@ -585,8 +585,12 @@ Reference reference_resistance(const Params& p, const ReferenceAssumptions& a) {
     li.stem_angle_rad = analysis::deg_to_rad(d.stem_angle_deg);
     li.entrance_angle_rad = analysis::deg_to_rad(d.entrance_angle_deg);
     li.ice_thickness_m = p.ice.thickness;
-    li.flexural_strength_pa = a.flexural_strength_pa;
-    li.youngs_modulus_pa = a.youngs_modulus_pa;
+    const bool scene_sf = p.ice.flexural_strength > 0, scene_e = p.ice.youngs_modulus > 0;
+    li.flexural_strength_pa = scene_sf ? p.ice.flexural_strength : a.flexural_strength_pa;
+    li.youngs_modulus_pa = scene_e ? p.ice.youngs_modulus : a.youngs_modulus_pa;
+    r.flexural_strength_pa = li.flexural_strength_pa;
+    r.youngs_modulus_pa = li.youngs_modulus_pa;
+    r.ice_from_scene = scene_sf && scene_e;
     li.poisson = a.poisson;
     li.friction = p.wall.friction;
     li.ice_density = p.ice.density;

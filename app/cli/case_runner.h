@@ -118,6 +118,9 @@ struct HullDims {
 // when present, else 30/30 deg (validation.md). Meshes are cached by path and draft.
 HullDims hull_dims(const Params& p);
 
+// What Lindqvist's formula assumes of the ice where a case does not say: a case that gives
+// ice.flexural_strength or ice.youngs_modulus (the ice its bonds are calibrated to) is
+// compared with Lindqvist for that ice, and these stand in only for what it leaves out.
 struct ReferenceAssumptions {
   double flexural_strength_pa = 0.5e6;  // sigma_f (Pa)
   double youngs_modulus_pa = 2.0e9;     // E (Pa)
@@ -127,6 +130,9 @@ struct Reference {
   bool ok = false;
   std::string error;
   double lindqvist_N = kNaN, riska_N = kNaN;
+  double flexural_strength_pa = kNaN;  // sigma_f Lindqvist used (Pa)
+  double youngs_modulus_pa = kNaN;     // E Lindqvist used (Pa)
+  bool ice_from_scene = false;         // both came from the case's ice.* properties
 };
 // Lindqvist and Riska for the case's hull, ice (ice.thickness, ice.density, water.density,
 // run.gravity), speed (ship.speed) and friction mu = wall.friction.

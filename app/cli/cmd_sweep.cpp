@@ -52,6 +52,26 @@ void check_keys(const std::vector<VaryAxis>& axes, const std::string& cmd) {
   }
 }
 
+// The ice Lindqvist was given, for the chart's legend and sweep.md: one sigma_f and E when
+// every case used the same, else where they came from.
+std::string lindqvist_ice_note(const std::vector<Reference>& refs, const ReferenceAssumptions& ra) {
+  double sf = kNaN, e = kNaN;
+  bool same = true, any_scene = false, all_scene = true, any = false;
+  for (const Reference& r : refs) {
+    if (!r.ok) continue;
+    if (any && (r.flexural_strength_pa != sf || r.youngs_modulus_pa != e)) same = false;
+    sf = r.flexural_strength_pa, e = r.youngs_modulus_pa, any = true;
+    any_scene = any_scene || r.ice_from_scene;
+    all_scene = all_scene && r.ice_from_scene;
+  }
+  if (!any) sf = ra.flexural_strength_pa, e = ra.youngs_modulus_pa, all_scene = false;
+  const std::string source = all_scene   ? "the cases' ice.flexural_strength, ice.youngs_modulus"
+                             : any_scene ? "each case's ice.* where it gives them, else the flags"
+                                         : "--sigma-f, --ice-modulus";
+  if (!same) return "sigma_f and E of each case (" + source + ")";
+  return "sigma_f " + fmt(sf / 1e6, 3) + " MPa, E " + fmt(e / 1e9, 3) + " GPa (" + source + ")";
+}
+
 }  // namespace
 
 int cmd_sweep(int argc, char** argv) {
@@ -74,8 +94,10 @@ int cmd_sweep(int argc, char** argv) {
   args.option("out", "DIR", "out/<scene name>-sweep", "output folder");
   args.option("jobs", "N", "1", "cases run side by side (at most the number of cores)");
   args.option("threads", "N", "cores / jobs", "OpenMP threads of each case");
-  args.option("sigma-f", "PA", "0.5e6", "flexural strength sigma_f assumed by Lindqvist (Pa)");
-  args.option("ice-modulus", "PA", "2e9", "ice Young's modulus E assumed by Lindqvist (Pa)");
+  args.option("sigma-f", "PA", "0.5e6",
+              "sigma_f Lindqvist assumes for a case without ice.flexural_strength (Pa)");
+  args.option("ice-modulus", "PA", "2e9",
+              "E Lindqvist assumes for a case without ice.youngs_modulus (Pa)");
   args.option("size", "WxH", "1200x750", "size of sweep.png in pixels");
 
   std::vector<VaryAxis> axes;
@@ -151,6 +173,7 @@ int cmd_sweep(int argc, char** argv) {
       mu_note = fmt(params[k].wall.friction, 3);
     }
   }
+  const std::string ice_note = lindqvist_ice_note(refs, ra);
 
   // sweep.csv
   std::ostringstream csv;
@@ -160,7 +183,7 @@ int cmd_sweep(int argc, char** argv) {
          "seconds,"
          "lindqvist_N,riska_N,dem_over_lindqvist,dem_over_riska,particles,layers,particle_diameter_"
          "m,steady_t0_s,"
-         "steady_t1_s,dir,mean_resistance_stderr_N\n";
+         "steady_t1_s,dir,mean_resistance_stderr_N,lindqvist_sigma_f_Pa,lindqvist_E_Pa\n";
   int failed = 0;
   // Uncertainty of each steady mean: batch means over five parts of the steady stage.
   std::vector<double> mean_se(cases.size(), kNaN);
@@ -183,8 +206,8 @@ int cmd_sweep(int argc, char** argv) {
         << fmt(mean / refs[k].lindqvist_N, 6) << "," << fmt(mean / refs[k].riska_N, 6) << ","
         << fmt(s.particles, 12) << "," << fmt(s.layers, 3) << "," << fmt(s.particle_diameter, 9)
         << "," << fmt(s.steady_t0, 6) << "," << fmt(s.steady_t1, 6) << ","
-        << csv_field(fs::path(cases[k].dir).filename().string()) << "," << fmt(mean_se[k], 9)
-        << "\n";
+        << csv_field(fs::path(cases[k].dir).filename().string()) << "," << fmt(mean_se[k], 9) << ","
+        << fmt(refs[k].flexural_strength_pa, 6) << "," << fmt(refs[k].youngs_modulus_pa, 6) << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
@@ -283,9 +306,8 @@ int cmd_sweep(int argc, char** argv) {
   {
     const std::vector<size_t>& ks = groups.begin()->second;
     Curve lq, rk;
-    lq.name = "Lindqvist (sigma_f " + fmt(ra.flexural_strength_pa / 1e6, 3) + " MPa, E " +
-              fmt(ra.youngs_modulus_pa / 1e9, 3) + " GPa, mu = wall.friction " + mu_note +
-              ", phi = alpha = 30 deg)";
+    lq.name =
+        "Lindqvist (" + ice_note + ", mu = wall.friction " + mu_note + ", phi = alpha = 30 deg)";
     rk.name = "Riska et al. 1997 (same hull, phi = 30 deg)";
     lq.color = rgb(214, 39, 40);
     rk.color = rgb(44, 160, 44);
@@ -391,15 +413,18 @@ int cmd_sweep(int argc, char** argv) {
         "hull`,\n"
         "  else 30/30 deg (validation.md: no hull angles are published; the default hull uses "
         "30/30).\n"
-        "- Lindqvist: sigma_f = "
-     << fmt(ra.flexural_strength_pa, 4) << " Pa, E = " << fmt(ra.youngs_modulus_pa, 4)
-     << " Pa, nu = 0.3, mu = wall.friction (" << mu_note
+        "- Lindqvist: "
+     << ice_note << ", nu = 0.3, mu = wall.friction (" << mu_note
      << "), rho_i = ice.density, rho_w = water.density, g = run.gravity, v = ship.speed.\n"
-        "  These are the usual constants of real sea ice, not the DEM sheet's: the DEM sheet's "
-        "strength and\n"
-        "  stiffness follow from the bond parameters and are not calibrated to them, so the ratio "
-        "is a\n"
-        "  comparison, not a validation.\n"
+        "  A case that gives ice.flexural_strength and ice.youngs_modulus is compared with "
+        "Lindqvist for\n"
+        "  that ice, the ice its bonds are calibrated to; for a case that sets bond.* directly, "
+        "--sigma-f and\n"
+        "  --ice-modulus stand in (the sheet's own strength and stiffness then follow from the "
+        "bonds and are\n"
+        "  not calibrated to them, so the ratio is a comparison, not a validation). "
+        "sweep.csv gives what\n"
+        "  each case used (lindqvist_sigma_f_Pa, lindqvist_E_Pa).\n"
         "- Riska et al. (1997): the same L, B, T, L_bow, L_par and phi; a regression on Baltic "
         "merchant\n"
         "  ships, a second independent estimate.\n\n";
