@@ -161,6 +161,40 @@ TEST(SweepCommand, BadArgumentsAreBadInput) {
   fs::remove_all(d);
 }
 
+// icedem sweep and icedem study share one parser of their common options: each bad option is
+// refused by both with exit code 2, the message naming the command and the option, and no
+// case runs (no case folder is made).
+TEST(BatchOptions, SweepAndStudyRefuseTheSameBadOptionsNamingCommandAndOption) {
+  const fs::path d = test::temp_dir("batch-bad");
+  const fs::path scene = tiny_scene(d);
+  struct Bad {
+    std::string args, says;
+  };
+  const std::vector<Bad> bad = {
+      {"--vary run.dt=1e-4,2e-4 --size 10x10", "--size must be WIDTHxHEIGHT"},
+      {"--vary run.dt=1e-4,2e-4 --jobs 0", "--jobs must be >= 1"},
+      {"--vary run.dt=1e-4,2e-4 --threads 0", "--threads must be >= 1"},
+      {"--vary no.such.key=1,2", "--vary: unknown scene key 'no.such.key'"},
+      {"--vary run.dt=1e-4,2e-4 --vary run.dt=3e-4,4e-4", "--vary run.dt is given twice"},
+      {"", "at least one --vary"},
+      {"--vary run.dt=1e-4,2e-4 --set ice.thickness=-1", "ice.thickness"},
+  };
+  for (const std::string cmd : {"sweep", "study"})
+    for (const Bad& b : bad) {
+      const fs::path out = d / (cmd + "-out");
+      const fs::path log = d / "log.txt";
+      EXPECT_EQ(test::icedem(cmd + " " + scene.string() + " " + b.args + " --out " + out.string(),
+                             log.string()),
+                2)
+          << cmd << " " << b.args;
+      const std::string said = test::slurp(log);
+      EXPECT_NE(said.find("icedem " + cmd + ": "), std::string::npos) << said;
+      EXPECT_NE(said.find(b.says), std::string::npos) << cmd << " " << b.args << ": " << said;
+      EXPECT_FALSE(fs::exists(out / "case-000")) << cmd << " " << b.args;
+    }
+  fs::remove_all(d);
+}
+
 TEST(SweepReference, HullDimensionsComeFromTheMeshWaterline) {
   Params p;
   p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli/args.h"
+#include "cli/batch_options.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
@@ -67,81 +68,32 @@ int cmd_study(int argc, char** argv) {
       "wall-clock seconds. Further --vary keys make one study per combination. Writes\n"
       "DIR/study.csv, DIR/study.md (the verdict: the cheapest case within 5% and within 10%)\n"
       "and DIR/study.png. Exit codes: 0 every case complete, 1 some case failed, 2 bad input.");
-  args.positional("SCENE", "scene file (TOML)");
-  args.option("vary", "KEY=LIST", "",
-              "the refined key and its values; more --vary: one study per combination", true);
-  args.option("set", "KEY=VALUE", "", "override a scene key in every case", true);
-  args.option("out", "DIR", "out/<scene name>-study", "output folder");
-  args.option("jobs", "N", "1",
-              "cases run side by side (at most the number of cores; >1 perturbs wall-clock times)");
-  args.option("threads", "N", "cores / jobs", "OpenMP threads of each case");
-  args.option("size", "WxH", "1200x750", "size of study.png in pixels");
+  add_batch_options(
+      args, "study",
+      {"KEY=LIST", "the refined key and its values; more --vary: one study per combination",
+       "cases run side by side (at most the number of cores; >1 perturbs wall-clock times)",
+       "study"});
 
-  std::vector<VaryAxis> axes;
-  std::vector<CaseSpec> cases;
-  RunnerOptions ro;
-  std::string out;
-  int w = 0, h = 0;
+  Batch batch;
   try {
     if (!args.parse(argc, argv)) return kExitOk;
-    const std::string scene = args.get("SCENE");
-    out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string() + "-study";
-    for (const auto& v : args.all("vary")) axes.push_back(parse_vary(v));
-    if (axes.empty())
-      throw ArgError("icedem study: --vary KEY=LIST is needed (e.g. run.dt=2e-5,4e-5,8e-5)");
-    const auto table = key_table();
-    for (size_t i = 0; i < axes.size(); ++i) {
-      if (!std::any_of(table.begin(), table.end(),
-                       [&](const KeyInfo& k) { return k.key == axes[i].key; }))
-        throw ArgError("icedem study: --vary: unknown scene key '" + axes[i].key + "'");
-      for (size_t j = 0; j < i; ++j)
-        if (axes[j].key == axes[i].key)
-          throw ArgError("icedem study: --vary " + axes[i].key + " is given twice");
-    }
-    for (const auto& v : axes[0].values)
-      if (!(as_number(v) > 0))
-        throw ArgError("icedem study: the refined key " + axes[0].key +
-                       " needs positive numbers, got '" + v + "'");
-    if (axes[0].values.size() < 2)
-      throw ArgError("icedem study: the refined key needs at least two values");
-    const int cores = core_count();
-    ro.jobs = args.integer("jobs");
-    if (ro.jobs < 1) throw ArgError("icedem study: --jobs must be >= 1");
-    if (ro.jobs > cores) {
-      std::fprintf(stderr, "icedem study: --jobs %d is more than the %d core(s); using %d\n",
-                   ro.jobs, cores, cores);
-      ro.jobs = cores;
-    }
-    ro.threads = args.has("threads") ? args.integer("threads") : std::max(1, cores / ro.jobs);
-    if (ro.threads < 1) throw ArgError("icedem study: --threads must be >= 1");
-    {
-      int a = 0, b = 0;
-      char x = 0, extra = 0;
-      const std::string s = args.get("size");
-      if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 ||
-          b < 64 || a > 8192 || b > 8192)
-        throw ArgError("icedem study: --size must be WIDTHxHEIGHT, each 64..8192 (got '" + s +
-                       "')");
-      w = a, h = b;
-    }
-    ro.scene = scene;
-    ro.common_sets = args.all("set");
-    ro.exe = self_exe();
-    ro.tag = "study";
-    try {
-      validate(load_scene(scene, ro.common_sets));
-    } catch (const SceneError& e) {
-      throw ArgError(std::string("icedem study: ") + e.what());
-    }
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-      throw ArgError("icedem study: cannot create the output folder " + out);
-    cases = make_grid(axes, out);
+    batch = parse_batch_options(args, "study", [](const std::vector<VaryAxis>& axes) {
+      for (const auto& v : axes[0].values)
+        if (!(as_number(v) > 0))
+          throw ArgError("icedem study: the refined key " + axes[0].key +
+                         " needs positive numbers, got '" + v + "'");
+      if (axes[0].values.size() < 2)
+        throw ArgError("icedem study: the refined key needs at least two values");
+    });
   } catch (const ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
+  const std::vector<VaryAxis>& axes = batch.axes;
+  const std::vector<CaseSpec>& cases = batch.cases;
+  const RunnerOptions& ro = batch.runner;
+  const std::string& out = batch.out;
+  const int w = batch.chart_width, h = batch.chart_height;
 
   const std::string& key = axes[0].key;
   std::printf(

@@ -14,6 +14,7 @@
 
 #include "analysis/statistics.h"
 #include "cli/args.h"
+#include "cli/batch_options.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
@@ -27,29 +28,6 @@ namespace fs = std::filesystem;
 
 constexpr uint32_t rgb(unsigned r, unsigned g, unsigned b) {
   return 0xFF000000u | (b << 16) | (g << 8) | r;
-}
-
-void parse_size(const std::string& s, int* w, int* h) {
-  int a = 0, b = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 || b < 64 ||
-      a > 8192 || b > 8192)
-    throw ArgError("--size must be WIDTHxHEIGHT, each 64..8192, e.g. 1200x750 (got '" + s + "')");
-  *w = a, *h = b;
-}
-
-void check_keys(const std::vector<VaryAxis>& axes, const std::string& cmd) {
-  const auto table = key_table();
-  for (size_t i = 0; i < axes.size(); ++i) {
-    const bool known = std::any_of(table.begin(), table.end(),
-                                   [&](const KeyInfo& k) { return k.key == axes[i].key; });
-    if (!known)
-      throw ArgError(cmd + ": --vary: unknown scene key '" + axes[i].key +
-                     "' (`icedem scene keys` lists them)");
-    for (size_t j = 0; j < i; ++j)
-      if (axes[j].key == axes[i].key)
-        throw ArgError(cmd + ": --vary " + axes[i].key + " is given twice");
-  }
 }
 
 // The ice Lindqvist was given, for the chart's legend and sweep.md: one sigma_f and E when
@@ -87,67 +65,32 @@ int cmd_sweep(int argc, char** argv) {
       "resistance over the steady stage against the first varied key, with Lindqvist (1989) and\n"
       "Riska et al. (1997) for the same hull and ice) and DIR/README.md. Exit codes: 0 every case\n"
       "complete, 1 some case failed, 2 bad input.");
-  args.positional("SCENE", "scene file (TOML)");
-  args.option("vary", "KEY=LIST_OR_RANGE", "",
-              "a scene key and its values (repeatable: a full grid)", true);
-  args.option("set", "KEY=VALUE", "", "override a scene key in every case", true);
-  args.option("out", "DIR", "out/<scene name>-sweep", "output folder");
-  args.option("jobs", "N", "1", "cases run side by side (at most the number of cores)");
-  args.option("threads", "N", "cores / jobs", "OpenMP threads of each case");
+  add_batch_options(args, "sweep",
+                    {"KEY=LIST_OR_RANGE", "a scene key and its values (repeatable: a full grid)",
+                     "cases run side by side (at most the number of cores)", "sweep"});
   args.option("sigma-f", "PA", "0.5e6",
               "sigma_f Lindqvist assumes for a case without ice.flexural_strength (Pa)");
   args.option("ice-modulus", "PA", "2e9",
               "E Lindqvist assumes for a case without ice.youngs_modulus (Pa)");
-  args.option("size", "WxH", "1200x750", "size of sweep.png in pixels");
 
-  std::vector<VaryAxis> axes;
-  std::vector<CaseSpec> cases;
-  RunnerOptions ro;
+  Batch batch;
   ReferenceAssumptions ra;
-  std::string out;
-  int w = 0, h = 0;
   try {
     if (!args.parse(argc, argv)) return kExitOk;
-    const std::string scene = args.get("SCENE");
-    out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string() + "-sweep";
-    for (const auto& v : args.all("vary")) axes.push_back(parse_vary(v));
-    if (axes.empty())
-      throw ArgError("icedem sweep: at least one --vary KEY=LIST_OR_RANGE is needed");
-    check_keys(axes, "icedem sweep");
-    const int cores = core_count();
-    ro.jobs = args.integer("jobs");
-    if (ro.jobs < 1) throw ArgError("icedem sweep: --jobs must be >= 1");
-    if (ro.jobs > cores) {
-      std::fprintf(stderr, "icedem sweep: --jobs %d is more than the %d core(s); using %d\n",
-                   ro.jobs, cores, cores);
-      ro.jobs = cores;
-    }
-    ro.threads = args.has("threads") ? args.integer("threads") : std::max(1, cores / ro.jobs);
-    if (ro.threads < 1) throw ArgError("icedem sweep: --threads must be >= 1");
     ra.flexural_strength_pa = args.number("sigma-f");
     ra.youngs_modulus_pa = args.number("ice-modulus");
     if (!(ra.flexural_strength_pa > 0) || !(ra.youngs_modulus_pa > 0))
       throw ArgError("icedem sweep: --sigma-f and --ice-modulus must be > 0");
-    parse_size(args.get("size"), &w, &h);
-    ro.scene = scene;
-    ro.common_sets = args.all("set");
-    ro.exe = self_exe();
-    ro.tag = "sweep";
-    try {
-      const Params base = load_scene(scene, ro.common_sets);
-      validate(base);
-    } catch (const SceneError& e) {
-      throw ArgError(std::string("icedem sweep: ") + e.what());
-    }
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-      throw ArgError("icedem sweep: cannot create the output folder " + out);
-    cases = make_grid(axes, out);
+    batch = parse_batch_options(args, "sweep");
   } catch (const ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   }
+  const std::vector<VaryAxis>& axes = batch.axes;
+  const std::vector<CaseSpec>& cases = batch.cases;
+  const RunnerOptions& ro = batch.runner;
+  const std::string& out = batch.out;
+  const int w = batch.chart_width, h = batch.chart_height;
 
   std::printf("icedem sweep: %zu case(s) of %s, %d at a time, %d thread(s) each, into %s\n",
               cases.size(), ro.scene.c_str(), ro.jobs, ro.threads, out.c_str());
