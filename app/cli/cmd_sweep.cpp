@@ -117,6 +117,7 @@ int cmd_sweep(int argc, char** argv) {
     }
   }
   const std::string ice_note = lindqvist_ice_note(refs, ra);
+  const std::string ice_legend = ice_note.substr(0, ice_note.find(" ("));  // without the source
 
   // sweep.csv
   std::ostringstream csv;
@@ -249,8 +250,7 @@ int cmd_sweep(int argc, char** argv) {
   {
     const std::vector<size_t>& ks = groups.begin()->second;
     Curve lq, rk;
-    lq.name =
-        "Lindqvist (" + ice_note + ", mu = wall.friction " + mu_note + ", phi = alpha = 30 deg)";
+    lq.name = "Lindqvist (" + ice_legend + ", mu " + mu_note + ", phi = alpha = 30 deg)";
     rk.name = "Riska et al. 1997 (same hull, phi = 30 deg)";
     lq.color = rgb(214, 39, 40);
     rk.color = rgb(44, 160, 44);

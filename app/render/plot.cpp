@@ -342,26 +342,38 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
   dl->AddRect(ImVec2(px0, py0), ImVec2(px1, py1), c_axis);
 
   // Legend inside the plot area, in the corner that hides the fewest data points (the
-  // points and the midpoints of the lines between them); top right when it is a tie.
+  // points and the midpoints of the lines between them, as a share of each series); top right
+  // when it is a tie. A series drawn with dots (sparse, measured data) weighs ten times a
+  // line, so the box covers a reference curve before it covers data.
   if (spec.legend && !legend.empty()) {
+    const float sw = 1.6f * fs, lh = 1.15f * fs;
+    // A name too long for the plot area is cut short with "..." so the box stays inside it.
+    const float max_text = std::max(fs, (px1 - px0) - 12 - sw - 14);
+    for (auto& e : legend)
+      if (text_size(e.name).x > max_text) {
+        while (!e.name.empty() && text_size(e.name + "...").x > max_text) e.name.pop_back();
+        e.name += "...";
+      }
     float lw = 0;
     for (const auto& e : legend) lw = std::max(lw, text_size(e.name).x);
-    const float sw = 1.6f * fs, lh = 1.15f * fs;
     const float w_box = lw + sw + 14, h_box = lh * float(legend.size()) + 6;
     auto hidden = [&](float lx, float ly0) {
-      int n = 0;
+      double n = 0;
       auto in = [&](float x, float y) {
         return x >= lx && x <= lx + w_box && y >= ly0 && y <= ly0 + h_box;
       };
       for (const PlotSeries& sr : spec.series) {
         const size_t m = std::min(sr.x.size(), sr.y.size());
+        int covered = 0;
         for (size_t i = 0; i < m; ++i) {
           if (!ax.valid(sr.x[i]) || !ay.valid(sr.y[i])) continue;
           const float x = ax.px(sr.x[i]), y = ay.px(sr.y[i]);
-          n += in(x, y);
+          covered += in(x, y);
           if (i + 1 < m && ax.valid(sr.x[i + 1]) && ay.valid(sr.y[i + 1]))
-            n += in(0.5f * (x + ax.px(sr.x[i + 1])), 0.5f * (y + ay.px(sr.y[i + 1])));
+            covered += in(0.5f * (x + ax.px(sr.x[i + 1])), 0.5f * (y + ay.px(sr.y[i + 1])));
         }
+        // The share of the series hidden, so a dense curve weighs as one series.
+        if (m > 0) n += (sr.points ? 10.0 : 1.0) * covered / (2.0 * static_cast<double>(m));
       }
       return n;
     };
@@ -369,10 +381,11 @@ void draw_plot(ImDrawList* dl, float x0, float y0, float x1, float y1, const Plo
                                  {px0 + 6, py0 + 6},
                                  {px1 - 6 - w_box, py1 - 6 - h_box},
                                  {px0 + 6, py1 - 6 - h_box}};
-    int best = 0, best_n = hidden(corners[0][0], corners[0][1]);
+    int best = 0;
+    double best_n = hidden(corners[0][0], corners[0][1]);
     for (int c = 1; c < 4; ++c) {
-      const int n = hidden(corners[c][0], corners[c][1]);
-      if (n < best_n) best = c, best_n = n;
+      const double n = hidden(corners[c][0], corners[c][1]);
+      if (n < best_n - 1e-9) best = c, best_n = n;
     }
     const float bx0 = corners[best][0], bx1 = bx0 + w_box, by0 = corners[best][1];
     const float by1 = by0 + h_box;
