@@ -215,6 +215,45 @@ TEST(Plot, RendersLogLogPlotToPng) {
   fs::remove(out);
 }
 
+// The legend goes to the corner where it hides the least of the data: measured points (a
+// dotted series) along the bottom and a dense reference line along the top put it at the top,
+// over the line, even though the line has far more points; and a name longer than the plot
+// is wide is cut short, so the box does not span the plot and cover the points anyway. The
+// measured series must then keep at least 90 % of the pixels it has with no legend (the
+// markers' edges blend with the box's border where they meet it).
+TEST(Plot, LegendCoversAReferenceLineBeforeMeasuredPointsAndLongNamesAreCut) {
+  PlotSpec spec;
+  spec.x_min = 0, spec.x_max = 10, spec.y_min = 0, spec.y_max = 10;
+  PlotSeries data, ref;
+  data.name = "DEM";
+  data.points = true;
+  data.color = 0xFFB4771Fu;  // ABGR: (31, 119, 180)
+  for (int i = 0; i <= 5; ++i) data.x.push_back(2.0 * i), data.y.push_back(0.6 + 0.05 * i);
+  ref.name = "Lindqvist " + std::string(300, 'x');
+  ref.color = 0xFF2827D6u;  // ABGR: (214, 39, 40)
+  for (int i = 0; i <= 40; ++i) ref.x.push_back(0.25 * i), ref.y.push_back(9.4);
+  spec.series = {data, ref};
+  auto blue_pixels = [&](bool legend) {
+    spec.legend = legend;
+    const fs::path out = fs::temp_directory_path() / "icedem_test_plot_legend.png";
+    std::string err;
+    EXPECT_TRUE(render_plot_png(spec, out.string(), 480, 320, &err)) << err;
+    Image im;
+    EXPECT_TRUE(read_png(out.string(), &im.w, &im.h, &im.px));
+    fs::remove(out);
+    int n = 0;
+    for (int y = 0; y < im.h; ++y)
+      for (int x = 0; x < im.w; ++x) {
+        const auto c = im.at(x, y);
+        n += std::abs(c[0] - 31) < 25 && std::abs(c[1] - 119) < 25 && std::abs(c[2] - 180) < 25;
+      }
+    return n;
+  };
+  const int bare = blue_pixels(false), with_legend = blue_pixels(true);
+  ASSERT_GT(bare, 200);
+  EXPECT_GE(with_legend, 0.9 * bare) << "the legend hides the measured points";
+}
+
 TEST(Plot, RefusesBadSizeAndUnwritablePath) {
   PlotSpec spec;
   spec.series.push_back({"a", {0, 1}, {0, 1}, 0, 1.5f, false, true, 0});
