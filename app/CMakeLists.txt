@@ -3,6 +3,13 @@ if(ICEDEM_FRONTEND)
   add_subdirectory(render)
 endif()
 
+# What the command line and the window both need (app/common): argument parsing, the exit
+# codes, and building a run from a scene.
+add_library(icedem_app_common STATIC common/args.cpp common/run_setup.cpp)
+target_include_directories(icedem_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(icedem_app_common PRIVATE ${ICEDEM_WARNINGS})
+target_link_libraries(icedem_app_common PUBLIC icedem_engine)
+
 file(GLOB ICEDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(ICEDEM_FRONTEND)
   list(FILTER ICEDEM_CLI_SOURCES EXCLUDE REGEX ".*_headless\\.cpp$")
@@ -13,7 +20,7 @@ list(FILTER ICEDEM_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(icedem_cli STATIC ${ICEDEM_CLI_SOURCES})
 target_include_directories(icedem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(icedem_cli PRIVATE ${ICEDEM_WARNINGS})
-target_link_libraries(icedem_cli PUBLIC icedem_engine PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(icedem_cli PUBLIC icedem_engine icedem_app_common PRIVATE nlohmann_json::nlohmann_json)
 if(ICEDEM_FRONTEND)
   target_link_libraries(icedem_cli PUBLIC icedem_render)
 endif()

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/args.h"
 #include "cli/case_runner.h"
 #include "cli/plots.h"
+#include "common/args.h"
 #include "core/vec3.h"
 #include "run_helpers.h"
 
@@ -55,12 +55,12 @@ TEST(SweepVary, RangeIncludesHiWithinRounding) {
 TEST(SweepVary, ListsKeepTheirItemsAndBadSpecsAreRefused) {
   EXPECT_EQ(parse_value_spec("0.5,1,2"), (std::vector<std::string>{"0.5", "1", "2"}));
   EXPECT_EQ(parse_value_spec("a.obj, b.obj"), (std::vector<std::string>{"a.obj", "b.obj"}));
-  EXPECT_THROW(parse_value_spec("1:0:0.1"), ArgError);
-  EXPECT_THROW(parse_value_spec("0:1:0"), ArgError);
-  EXPECT_THROW(parse_value_spec("0:1"), ArgError);
-  EXPECT_THROW(parse_value_spec("0:x:1"), ArgError);
-  EXPECT_THROW(parse_value_spec("1,,2"), ArgError);
-  EXPECT_THROW(parse_vary("ice.thickness"), ArgError);
+  EXPECT_THROW(parse_value_spec("1:0:0.1"), app::ArgError);
+  EXPECT_THROW(parse_value_spec("0:1:0"), app::ArgError);
+  EXPECT_THROW(parse_value_spec("0:1"), app::ArgError);
+  EXPECT_THROW(parse_value_spec("0:x:1"), app::ArgError);
+  EXPECT_THROW(parse_value_spec("1,,2"), app::ArgError);
+  EXPECT_THROW(parse_vary("ice.thickness"), app::ArgError);
   const VaryAxis a = parse_vary("ship.speed=1:2:0.5");
   EXPECT_EQ(a.key, "ship.speed");
   EXPECT_EQ(a.values.size(), 3u);

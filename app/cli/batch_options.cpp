@@ -10,7 +10,7 @@ namespace icedem::cli {
 
 namespace fs = std::filesystem;
 
-void add_batch_options(Args& args, const std::string& tag, const BatchHelp& help) {
+void add_batch_options(app::Args& args, const std::string& tag, const BatchHelp& help) {
   args.positional("SCENE", "scene file (TOML)");
   args.option("vary", help.vary_metavar, "", help.vary_help, true);
   args.option("set", "KEY=VALUE", "", "override a scene key in every case", true);
@@ -20,7 +20,7 @@ void add_batch_options(Args& args, const std::string& tag, const BatchHelp& help
   args.option("size", "WxH", "1200x750", "size of " + help.chart + ".png in pixels");
 }
 
-Batch parse_batch_options(const Args& args, const std::string& tag,
+Batch parse_batch_options(const app::Args& args, const std::string& tag,
                           const std::function<void(const std::vector<VaryAxis>&)>& check_axes) {
   const std::string cmd = "icedem " + tag;
   Batch b;
@@ -28,32 +28,32 @@ Batch parse_batch_options(const Args& args, const std::string& tag,
   b.out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string() + "-" + tag;
   for (const auto& v : args.all("vary")) b.axes.push_back(parse_vary(v));
   if (b.axes.empty())
-    throw ArgError(cmd +
-                   ": at least one --vary KEY=VALUES is needed (e.g. --vary run.dt=2e-5,4e-5)");
+    throw app::ArgError(
+        cmd + ": at least one --vary KEY=VALUES is needed (e.g. --vary run.dt=2e-5,4e-5)");
   const auto table = key_table();
   for (size_t i = 0; i < b.axes.size(); ++i) {
     const bool known = std::any_of(table.begin(), table.end(),
                                    [&](const KeyInfo& k) { return k.key == b.axes[i].key; });
     if (!known)
-      throw ArgError(cmd + ": --vary: unknown scene key '" + b.axes[i].key +
-                     "' (`icedem scene keys` lists them)");
+      throw app::ArgError(cmd + ": --vary: unknown scene key '" + b.axes[i].key +
+                          "' (`icedem scene keys` lists them)");
     for (size_t j = 0; j < i; ++j)
       if (b.axes[j].key == b.axes[i].key)
-        throw ArgError(cmd + ": --vary " + b.axes[i].key + " is given twice");
+        throw app::ArgError(cmd + ": --vary " + b.axes[i].key + " is given twice");
   }
   if (check_axes) check_axes(b.axes);
 
   RunnerOptions& ro = b.runner;
   const int cores = core_count();
   ro.jobs = args.integer("jobs");
-  if (ro.jobs < 1) throw ArgError(cmd + ": --jobs must be >= 1");
+  if (ro.jobs < 1) throw app::ArgError(cmd + ": --jobs must be >= 1");
   if (ro.jobs > cores) {
     std::fprintf(stderr, "%s: --jobs %d is more than the %d core(s); using %d\n", cmd.c_str(),
                  ro.jobs, cores, cores);
     ro.jobs = cores;
   }
   ro.threads = args.has("threads") ? args.integer("threads") : std::max(1, cores / ro.jobs);
-  if (ro.threads < 1) throw ArgError(cmd + ": --threads must be >= 1");
+  if (ro.threads < 1) throw app::ArgError(cmd + ": --threads must be >= 1");
 
   {
     int w = 0, h = 0;
@@ -61,8 +61,8 @@ Batch parse_batch_options(const Args& args, const std::string& tag,
     const std::string s = args.get("size");
     if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 ||
         h < 64 || w > 8192 || h > 8192)
-      throw ArgError(cmd + ": --size must be WIDTHxHEIGHT, each 64..8192, e.g. 1200x750 (got '" +
-                     s + "')");
+      throw app::ArgError(
+          cmd + ": --size must be WIDTHxHEIGHT, each 64..8192, e.g. 1200x750 (got '" + s + "')");
     b.chart_width = w, b.chart_height = h;
   }
 
@@ -73,12 +73,12 @@ Batch parse_batch_options(const Args& args, const std::string& tag,
   try {
     validate(load_scene(scene, ro.common_sets));
   } catch (const SceneError& e) {
-    throw ArgError(cmd + ": " + e.what());
+    throw app::ArgError(cmd + ": " + e.what());
   }
   std::error_code ec;
   fs::create_directories(b.out, ec);
   if (ec || !fs::is_directory(b.out))
-    throw ArgError(cmd + ": cannot create the output folder " + b.out);
+    throw app::ArgError(cmd + ": cannot create the output folder " + b.out);
   b.cases = make_grid(b.axes, b.out);
   return b;
 }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/args.h"
 #include "cli/case_runner.h"
+#include "common/args.h"
 
 namespace icedem::cli {
 
@@ -20,7 +20,7 @@ struct BatchHelp {
 };
 
 // Declares SCENE, --vary, --set, --out, --jobs, --threads and --size on `args`.
-void add_batch_options(Args& args, const std::string& tag, const BatchHelp& help);
+void add_batch_options(app::Args& args, const std::string& tag, const BatchHelp& help);
 
 struct Batch {
   std::vector<VaryAxis> axes;   // in the order given; the first is the chart's x axis
@@ -33,7 +33,7 @@ struct Batch {
 // Parses what add_batch_options declared after args.parse(). Each --vary key must be a known
 // scene key, given once; `check_axes` adds a command's own rules. The scene must load and
 // validate with the --set list. Throws ArgError, its message starting "icedem TAG: ".
-Batch parse_batch_options(const Args& args, const std::string& tag,
+Batch parse_batch_options(const app::Args& args, const std::string& tag,
                           const std::function<void(const std::vector<VaryAxis>&)>& check_axes = {});
 
 }  // namespace icedem::cli

@@ -24,8 +24,8 @@
 #include "analysis/lindqvist.h"
 #include "analysis/riska.h"
 #include "analysis/statistics.h"
-#include "cli/args.h"
 #include "cli/csv.h"
+#include "common/args.h"
 #include "geometry/mesh.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
@@ -92,12 +92,12 @@ std::vector<std::string> parse_value_spec(const std::string& spec) {
     double lo = 0, hi = 0, step = 0;
     if (parts.size() != 3 || !parse_double(parts[0], &lo) || !parse_double(parts[1], &hi) ||
         !parse_double(parts[2], &step))
-      throw ArgError("range '" + spec +
-                     "' must be lo:hi:step with three numbers, e.g. 0.5:1.1:0.1");
-    if (!(step > 0)) throw ArgError("range '" + spec + "': step must be > 0");
-    if (hi < lo) throw ArgError("range '" + spec + "': hi must be >= lo");
+      throw app::ArgError("range '" + spec +
+                          "' must be lo:hi:step with three numbers, e.g. 0.5:1.1:0.1");
+    if (!(step > 0)) throw app::ArgError("range '" + spec + "': step must be > 0");
+    if (hi < lo) throw app::ArgError("range '" + spec + "': hi must be >= lo");
     const double count = std::floor((hi - lo) / step + 1e-6);
-    if (count >= 10000) throw ArgError("range '" + spec + "' gives over 10000 values");
+    if (count >= 10000) throw app::ArgError("range '" + spec + "' gives over 10000 values");
     for (int i = 0; i <= static_cast<int>(count); ++i) out.push_back(fmt(lo + i * step, 12));
     return out;
   }
@@ -105,25 +105,26 @@ std::vector<std::string> parse_value_spec(const std::string& spec) {
   std::string item;
   while (std::getline(ss, item, ',')) {
     item = trim(item);
-    if (item.empty()) throw ArgError("list '" + spec + "' has an empty item");
+    if (item.empty()) throw app::ArgError("list '" + spec + "' has an empty item");
     out.push_back(item);
   }
-  if (!spec.empty() && spec.back() == ',') throw ArgError("list '" + spec + "' has an empty item");
-  if (out.empty()) throw ArgError("empty list of values");
+  if (!spec.empty() && spec.back() == ',')
+    throw app::ArgError("list '" + spec + "' has an empty item");
+  if (out.empty()) throw app::ArgError("empty list of values");
   return out;
 }
 
 VaryAxis parse_vary(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ArgError("--vary '" + arg +
-                   "' must be KEY=LIST or KEY=lo:hi:step, e.g. ice.thickness=0.5:1.1:0.1");
+    throw app::ArgError("--vary '" + arg +
+                        "' must be KEY=LIST or KEY=lo:hi:step, e.g. ice.thickness=0.5:1.1:0.1");
   VaryAxis a;
   a.key = trim(arg.substr(0, eq));
   try {
     a.values = parse_value_spec(arg.substr(eq + 1));
-  } catch (const ArgError& e) {
-    throw ArgError("--vary " + a.key + ": " + e.what());
+  } catch (const app::ArgError& e) {
+    throw app::ArgError("--vary " + a.key + ": " + e.what());
   }
   return a;
 }
@@ -132,7 +133,7 @@ std::vector<CaseSpec> make_grid(const std::vector<VaryAxis>& axes, const std::st
   size_t n = 1;
   for (const auto& a : axes) {
     n *= a.values.size();
-    if (n > 10000) throw ArgError("the grid has over 10000 cases");
+    if (n > 10000) throw app::ArgError("the grid has over 10000 cases");
   }
   std::vector<CaseSpec> cases(axes.empty() ? 0 : n);
   for (size_t c = 0; c < cases.size(); ++c) {

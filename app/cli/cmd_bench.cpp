@@ -17,10 +17,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/args.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
-#include "cli/run_setup.h"
+#include "common/args.h"
+#include "common/run_setup.h"
 
 namespace icedem::cli {
 namespace {
@@ -81,14 +81,14 @@ Workload sheet(const std::string& name, int nx, int ny, long long steps) {
 json run_child(const Workload& w, int threads) {
   omp_set_num_threads(threads);
   std::unique_ptr<Simulation> sim;
-  std::unique_ptr<RunSetup> setup;
+  std::unique_ptr<app::RunSetup> setup;
   TriMesh box;
   Params p = w.params;
   if (w.wall) {
     box = wall_box(p.ice.width + 2.0, 2.0);
     sim = std::make_unique<Simulation>(p, &box);
   } else {
-    setup = make_run_setup(p);
+    setup = app::make_run_setup(p);
     sim = std::move(setup->sim);
   }
   for (long long k = 0; k < w.warmup; ++k) sim->step();
@@ -152,7 +152,7 @@ json measure(const Workload& w, int threads) {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem bench",
       "icedem bench [--workloads W1,W2,W3] [--repeat R] [--json FILE] [--max-particles N] [--steps "
       "N] [--threads LIST]",
@@ -170,24 +170,24 @@ int cmd_bench(int argc, char** argv) {
   args.option("steps", "N", "0", "timed steps of every workload (0 = each workload's own)");
   args.option("threads", "LIST", "1,2", "thread counts to run each workload with");
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     const std::string list = args.get("workloads");
     const int repeat = args.integer("repeat");
-    if (repeat < 1) throw ArgError("icedem bench: --repeat must be >= 1");
+    if (repeat < 1) throw app::ArgError("icedem bench: --repeat must be >= 1");
     const long long steps = args.integer("steps");
-    if (steps < 0) throw ArgError("icedem bench: --steps must be >= 0");
+    if (steps < 0) throw app::ArgError("icedem bench: --steps must be >= 0");
     // Both lists through the sweep's list parser (empty items refused), then checked here.
     auto items = [](const std::string& option, const std::string& spec) {
       try {
         return parse_value_spec(spec);
-      } catch (const ArgError& e) {
-        throw ArgError("icedem bench: --" + option + ": " + e.what());
+      } catch (const app::ArgError& e) {
+        throw app::ArgError("icedem bench: --" + option + ": " + e.what());
       }
     };
     bool want[3] = {false, false, false};
     for (const std::string& w : items("workloads", list)) {
       if (w != "W1" && w != "W2" && w != "W3")
-        throw ArgError("icedem bench: --workloads: unknown workload '" + w + "' (W1, W2, W3)");
+        throw app::ArgError("icedem bench: --workloads: unknown workload '" + w + "' (W1, W2, W3)");
       want[w[1] - '1'] = true;
     }
     std::vector<int> thread_counts;
@@ -195,7 +195,8 @@ int cmd_bench(int argc, char** argv) {
       char* end = nullptr;
       const long v = std::strtol(t.c_str(), &end, 10);
       if (*end != '\0' || v < 1 || v > 1024)
-        throw ArgError("icedem bench: --threads: '" + t + "' is not a thread count from 1 to 1024");
+        throw app::ArgError("icedem bench: --threads: '" + t +
+                            "' is not a thread count from 1 to 1024");
       thread_counts.push_back(static_cast<int>(v));
     }
     std::vector<Workload> work;
@@ -273,19 +274,19 @@ int cmd_bench(int argc, char** argv) {
     if (!args.get("json").empty()) {
       std::ofstream o(args.get("json"));
       o << all.dump(2) << "\n";
-      if (!o) throw ArgError("icedem bench: cannot write " + args.get("json"));
+      if (!o) throw app::ArgError("icedem bench: cannot write " + args.get("json"));
     }
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const SceneError& e) {
     std::fprintf(stderr, "icedem bench: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "icedem bench: %s\n", e.what());
-    return kExitFailed;
+    return app::kExitFailed;
   }
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
+#include "common/args.h"
 #include "lab/calibration.h"
 #include "lab/material.h"
 #include "scene/scene.h"
@@ -23,16 +23,17 @@ std::string lab_curve_csv(const LabResult& r);                                  
 Chart lab_chart(const std::vector<LabResult>& results, const std::string& title);  // cmd_lab.cpp
 
 int cmd_calibrate(int argc, char** argv) {
-  Args args("icedem calibrate", "icedem calibrate SCENE --target KEY=VALUE... [--out DIR]",
-            "Finds the bond micro-parameters with which SCENE's packing, at its particle size, "
-            "reproduces\n"
-            "measured ice properties in the virtual laboratory: ice.flexural_strength and "
-            "ice.youngs_modulus\n"
-            "(three-point bending), ice.compressive_strength (compression). Writes "
-            "calibration.toml (a scene\n"
-            "fragment), calibration.md and calibration.json (targets, rounds, curves) into DIR and "
-            "caches the\n"
-            "result for runs. Exit codes: 0 done, 2 bad input or a target that cannot be reached.");
+  app::Args args(
+      "icedem calibrate", "icedem calibrate SCENE --target KEY=VALUE... [--out DIR]",
+      "Finds the bond micro-parameters with which SCENE's packing, at its particle size, "
+      "reproduces\n"
+      "measured ice properties in the virtual laboratory: ice.flexural_strength and "
+      "ice.youngs_modulus\n"
+      "(three-point bending), ice.compressive_strength (compression). Writes "
+      "calibration.toml (a scene\n"
+      "fragment), calibration.md and calibration.json (targets, rounds, curves) into DIR and "
+      "caches the\n"
+      "result for runs. Exit codes: 0 done, 2 bad input or a target that cannot be reached.");
   args.positional("SCENE", "scene file (TOML)");
   args.option("target", "KEY=VALUE", "",
               "a measured property: ice.flexural_strength, ice.youngs_modulus or "
@@ -43,27 +44,27 @@ int cmd_calibrate(int argc, char** argv) {
   Params p;
   std::string out;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     if (args.all("target").empty())
-      throw ArgError("icedem calibrate: give at least one --target KEY=VALUE");
+      throw app::ArgError("icedem calibrate: give at least one --target KEY=VALUE");
     std::vector<std::string> sets = args.all("set");
     for (const auto& t : args.all("target")) {
       const std::string key = t.substr(0, t.find('='));
       if (key != "ice.flexural_strength" && key != "ice.youngs_modulus" &&
           key != "ice.compressive_strength")
-        throw ArgError("icedem calibrate: --target " + t +
-                       ": expected ice.flexural_strength, ice.youngs_modulus or "
-                       "ice.compressive_strength = a value in Pa");
+        throw app::ArgError("icedem calibrate: --target " + t +
+                            ": expected ice.flexural_strength, ice.youngs_modulus or "
+                            "ice.compressive_strength = a value in Pa");
       sets.push_back(t);
     }
     p = load_scene(args.get("SCENE"), sets);
     out = args.get("out");
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const SceneError& e) {
     std::fprintf(stderr, "icedem calibrate: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   const CalibrationTargets T = targets_of(p);
   for (const auto& [name, v] : {std::pair{"ice.flexural_strength", T.flexural_strength},
@@ -88,16 +89,16 @@ int cmd_calibrate(int argc, char** argv) {
   } catch (const CalibrationError& e) {
     std::fprintf(stderr, "icedem calibrate: %s: key '%s': %s\n", args.get("SCENE").c_str(),
                  e.key.c_str(), e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "icedem calibrate: %s: %s\n", args.get("SCENE").c_str(), e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out)) {
     std::fprintf(stderr, "icedem calibrate: %s: cannot create the output folder\n", out.c_str());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   Params derived = p;
   apply_calibration(derived, cal);
@@ -191,7 +192,7 @@ int cmd_calibrate(int argc, char** argv) {
     write("compression-" + std::to_string(k) + ".csv", lab_curve_csv(cal.compression[k]));
   if (!ok) {
     std::fprintf(stderr, "icedem calibrate: %s: cannot write the results\n", out.c_str());
-    return kExitFailed;
+    return app::kExitFailed;
   }
   std::string err;
   if (!write_chart_png(lab_chart(cal.bending, "three-point bending, last round"),
@@ -205,7 +206,7 @@ int cmd_calibrate(int argc, char** argv) {
   std::printf("%s", toml.c_str());
   std::printf("done in %.1f s; results in %s%s\n", cal.wall_seconds, out.c_str(),
               cached ? " (and in the calibration cache)" : "");
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

@@ -2,14 +2,14 @@
 // so anyone can make the default hull again or one with other dimensions.
 #include <cstdio>
 
-#include "cli/args.h"
 #include "cli/commands.h"
+#include "common/args.h"
 #include "geometry/hull_generator.h"
 
 namespace icedem::cli {
 
 int cmd_hull(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem hull",
       "icedem hull --out FILE.obj [--length L] [--beam B] [--depth H] [--draft T] [--stem-angle "
       "DEG] [--entrance-angle DEG] [--cell M]",
@@ -27,8 +27,8 @@ int cmd_hull(int argc, char** argv) {
   args.option("entrance-angle", "DEG", "30", "waterline entrance half-angle alpha (deg)");
   args.option("cell", "M", "1.5", "target triangle edge length (m)");
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
-    if (args.get("out").empty()) throw ArgError("icedem hull: --out FILE is required");
+    if (!args.parse(argc, argv)) return app::kExitOk;
+    if (args.get("out").empty()) throw app::ArgError("icedem hull: --out FILE is required");
     s.length = args.number("length");
     s.beam = args.number("beam");
     s.depth = args.number("depth");
@@ -49,14 +49,14 @@ int cmd_hull(int argc, char** argv) {
     write_obj(m, args.get("out"), header);
     std::printf("wrote %s: %d triangles, %zu vertices, volume %.1f m^3\n", args.get("out").c_str(),
                 m.size(), m.vertices.size(), signed_volume(m));
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const MeshError& e) {
     std::fprintf(stderr, "icedem hull: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
-#include "cli/run_setup.h"
+#include "common/args.h"
+#include "common/run_setup.h"
 #include "lab/lab_test.h"
 #include "sim/simulation.h"
 
@@ -76,17 +76,18 @@ Chart lab_chart(const std::vector<LabResult>& results, const std::string& title)
 }
 
 int cmd_lab(int argc, char** argv) {
-  Args args("icedem lab",
-            "icedem lab SCENE --test three-point-bending|cantilever|compression [--out DIR]",
-            "The virtual ice laboratory: cuts a specimen from SCENE's packing at its particle size "
-            "and loads\n"
-            "it as the standard test does (three-point bending and compression dry and free of "
-            "gravity, the\n"
-            "cantilever floating in situ). Writes curve.csv, curve.png, lab.json (strength and "
-            "modulus, Pa)\n"
-            "and specimen.png into DIR. A scene that gives the ice by its measured properties is "
-            "calibrated\n"
-            "first (as icedem run does). Exit codes: 0 done, 2 bad input.");
+  app::Args args(
+      "icedem lab",
+      "icedem lab SCENE --test three-point-bending|cantilever|compression [--out DIR]",
+      "The virtual ice laboratory: cuts a specimen from SCENE's packing at its particle size "
+      "and loads\n"
+      "it as the standard test does (three-point bending and compression dry and free of "
+      "gravity, the\n"
+      "cantilever floating in situ). Writes curve.csv, curve.png, lab.json (strength and "
+      "modulus, Pa)\n"
+      "and specimen.png into DIR. A scene that gives the ice by its measured properties is "
+      "calibrated\n"
+      "first (as icedem run does). Exit codes: 0 done, 2 bad input.");
   args.positional("SCENE", "scene file (TOML)");
   args.option("test", "NAME", "", "three-point-bending, cantilever or compression");
   args.option("out", "DIR", "out/lab-<test>", "output folder");
@@ -101,26 +102,27 @@ int cmd_lab(int argc, char** argv) {
   Params p;
   MaterialDerivation mat;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     if (!parse_lab_test(args.get("test"), &o.test))
-      throw ArgError(
+      throw app::ArgError(
           "icedem lab: --test must be three-point-bending, cantilever or compression (got '" +
           args.get("test") + "')");
     o.angle_deg = args.number("angle");
     if (args.has("length")) o.length = args.number("length");
     if (args.has("width")) o.width = args.number("width");
     if (args.has("length") && !(o.length > 0))
-      throw ArgError("icedem lab: --length must be > 0 (m)");
-    if (args.has("width") && !(o.width > 0)) throw ArgError("icedem lab: --width must be > 0 (m)");
+      throw app::ArgError("icedem lab: --length must be > 0 (m)");
+    if (args.has("width") && !(o.width > 0))
+      throw app::ArgError("icedem lab: --width must be > 0 (m)");
     o.seed_offset = args.integer("seed-offset");
     out = args.has("out") ? args.get("out") : std::string("out/lab-") + lab_test_name(o.test);
-    p = material_params(args.get("SCENE"), args.all("set"), &mat);
-  } catch (const ArgError& e) {
+    p = app::material_params(args.get("SCENE"), args.all("set"), &mat);
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const SetupError& e) {
+    return app::kExitBadInput;
+  } catch (const app::SetupError& e) {
     std::fprintf(stderr, "icedem lab: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   LabResult r;
   std::string picture_error;
@@ -129,7 +131,7 @@ int cmd_lab(int argc, char** argv) {
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out)) {
     std::fprintf(stderr, "icedem lab: %s: cannot create the output folder\n", out.c_str());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   try {
     r = run_lab_test(p, o, [&](Simulation& sim) {
@@ -141,7 +143,7 @@ int cmd_lab(int argc, char** argv) {
     });
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "icedem lab: %s: %s\n", args.get("SCENE").c_str(), e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   nlohmann::json j = lab_json(p, r, o);
   if (mat.derived) j["material"] = nlohmann::json::parse(material_json(p, mat));
@@ -152,7 +154,7 @@ int cmd_lab(int argc, char** argv) {
     c << lab_curve_csv(r);
     if (!f || !c) {
       std::fprintf(stderr, "icedem lab: %s: cannot write the results\n", out.c_str());
-      return kExitFailed;
+      return app::kExitFailed;
     }
   }
   std::string chart_error;
@@ -170,7 +172,7 @@ int cmd_lab(int argc, char** argv) {
       lab_test_name(o.test), compression ? "compressive strength" : "flexural strength",
       r.strength / 1e6, r.modulus / 1e9, r.peak_force / 1e3, r.length, r.width, r.thickness,
       r.particles, r.bonds_broken, r.bonds, r.wall_seconds, out.c_str());
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/run_setup.h"
+#include "common/args.h"
+#include "common/run_setup.h"
 #include "output/run_recorder.h"
 #include "render/image.h"
 #include "render/offscreen.h"
@@ -41,10 +41,12 @@ void parse_size(const std::string& s, int* w, int* h) {
     ok = *end == '\0' && end != s.c_str() + x + 1;
   }
   if (!ok)
-    throw ArgError("icedem render: --size must be WIDTHxHEIGHT, e.g. 1280x720 (got '" + s + "')");
+    throw app::ArgError("icedem render: --size must be WIDTHxHEIGHT, e.g. 1280x720 (got '" + s +
+                        "')");
   if (a < 1 || b < 1 || a > max || b > max)
-    throw ArgError("icedem render: --size " + s + " is out of range: width and height must be 1.." +
-                   std::to_string(max) + " (the largest OSMesa allows)");
+    throw app::ArgError("icedem render: --size " + s +
+                        " is out of range: width and height must be 1.." + std::to_string(max) +
+                        " (the largest OSMesa allows)");
   *w = int(a), *h = int(b);
 }
 
@@ -53,12 +55,12 @@ void check_out_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw ArgError("icedem render: cannot create the output folder " + dir +
-                   (ec ? ": " + ec.message() : std::string(": not a folder")));
+    throw app::ArgError("icedem render: cannot create the output folder " + dir +
+                        (ec ? ": " + ec.message() : std::string(": not a folder")));
   const fs::path probe = fs::path(dir) / ".icedem-write-test";
   {
     std::ofstream f(probe);
-    if (!f) throw ArgError("icedem render: the output folder " + dir + " cannot be written");
+    if (!f) throw app::ArgError("icedem render: the output folder " + dir + " cannot be written");
   }
   fs::remove(probe, ec);
 }
@@ -84,13 +86,14 @@ std::string shell_quote(const std::string& s) {
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-  Args args("icedem render",
-            "icedem render SCENE --out DIR [--fps F] [--size WxH] [--view NAME] [--until T]\n"
-            "                    [--set KEY=VALUE]... [--color FIELD] [--bonds MODE] [--mp4]",
-            "Simulates SCENE and renders PNG frames off-screen (no display needed) every 1/F s of\n"
-            "simulated time: DIR/frame_00000.png, ... Each frame shows the time, the bonds broken\n"
-            "so far and the resistance up to that moment. Exit codes: 0 done, 1 failed, 2 bad\n"
-            "input, 3 the run diverged (frames so far are kept).");
+  app::Args args(
+      "icedem render",
+      "icedem render SCENE --out DIR [--fps F] [--size WxH] [--view NAME] [--until T]\n"
+      "                    [--set KEY=VALUE]... [--color FIELD] [--bonds MODE] [--mp4]",
+      "Simulates SCENE and renders PNG frames off-screen (no display needed) every 1/F s of\n"
+      "simulated time: DIR/frame_00000.png, ... Each frame shows the time, the bonds broken\n"
+      "so far and the resistance up to that moment. Exit codes: 0 done, 1 failed, 2 bad\n"
+      "input, 3 the run diverged (frames so far are kept).");
   args.positional("SCENE", "scene file (TOML)");
   args.option("out", "DIR", "", "output folder for the frames (required)");
   args.option("fps", "F", "30", "frames per second of simulated time");
@@ -109,21 +112,21 @@ int cmd_render(int argc, char** argv) {
   double fps = 0, until = 0;
   std::string view_name, out;
   render::RenderOptions opt;
-  std::unique_ptr<RunSetup> setup;
+  std::unique_ptr<app::RunSetup> setup;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     out = args.get("out");
-    if (out.empty()) throw ArgError("icedem render: --out DIR is required");
+    if (out.empty()) throw app::ArgError("icedem render: --out DIR is required");
     fps = args.number("fps");
-    if (!(fps > 0) || fps > 1000) throw ArgError("icedem render: --fps must be in (0, 1000]");
+    if (!(fps > 0) || fps > 1000) throw app::ArgError("icedem render: --fps must be in (0, 1000]");
     parse_size(args.get("size"), &w, &h);
     view_name = args.get("view");
     if (!render::is_view_name(view_name))
-      throw ArgError("icedem render: unknown view '" + view_name +
-                     "'; valid views: " + render::view_names_joined());
+      throw app::ArgError("icedem render: unknown view '" + view_name +
+                          "'; valid views: " + render::view_names_joined());
     if (!render::parse_field(args.get("color"), &opt.field))
-      throw ArgError("icedem render: unknown --color '" + args.get("color") +
-                     "'; valid: damage, broken, speed, height, stress");
+      throw app::ArgError("icedem render: unknown --color '" + args.get("color") +
+                          "'; valid: damage, broken, speed, height, stress");
     const std::string bonds = args.get("bonds");
     if (bonds == "damaged")
       opt.bonds = render::BondMode::kDamaged;
@@ -132,18 +135,19 @@ int cmd_render(int argc, char** argv) {
     else if (bonds == "none")
       opt.bonds = render::BondMode::kNone;
     else
-      throw ArgError("icedem render: unknown --bonds '" + bonds + "'; valid: damaged, all, none");
+      throw app::ArgError("icedem render: unknown --bonds '" + bonds +
+                          "'; valid: damaged, all, none");
     opt.msaa = args.has("msaa");
-    setup = make_run_setup(args.get("SCENE"), args.all("set"));
+    setup = app::make_run_setup(args.get("SCENE"), args.all("set"));
     until = args.has("until") ? args.number("until") : setup->params.run.duration;
-    if (!(until >= 0)) throw ArgError("icedem render: --until must be >= 0");
+    if (!(until >= 0)) throw app::ArgError("icedem render: --until must be >= 0");
     check_out_dir(out);
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const SetupError& e) {
+    return app::kExitBadInput;
+  } catch (const app::SetupError& e) {
     std::fprintf(stderr, "icedem render: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
 
   std::string err;
@@ -151,7 +155,7 @@ int cmd_render(int argc, char** argv) {
   if (!canvas) {
     std::fprintf(stderr, "icedem render: cannot make an off-screen OpenGL context: %s\n",
                  err.c_str());
-    return kExitFailed;
+    return app::kExitFailed;
   }
   Simulation& sim = *setup->sim;
   const std::string scene_name = fs::path(args.get("SCENE")).stem().string();
@@ -196,7 +200,7 @@ int cmd_render(int argc, char** argv) {
   Vec3 ship0;
   double acc = 0, bin_end = bin, pmax = 0;
   long long acc_n = 0;
-  int code = kExitOk;
+  int code = app::kExitOk;
   std::string why;
   const bool progress = !args.has("quiet") && isatty(STDERR_FILENO);
   // Where the wall time goes: stepping the physics, drawing (GL work up to the read-back of
@@ -248,7 +252,7 @@ int cmd_render(int argc, char** argv) {
     png_s += seconds_since(t_png);
     if (!written) {
       std::fprintf(stderr, "\nicedem render: %s\n", err.c_str());
-      return kExitFailed;
+      return app::kExitFailed;
     }
     if (progress)
       std::fprintf(stderr, "\r  frame %d / %d   t = %.2f s   %d bonds broken    ", f + 1, nframes,
@@ -257,12 +261,12 @@ int cmd_render(int argc, char** argv) {
       std::fprintf(stderr,
                    "\nicedem render: the run diverged at t = %.4f s: %s; %d frame(s) written\n",
                    v.time, why.c_str(), f + 1);
-      code = kExitDiverged;
+      code = app::kExitDiverged;
       break;
     }
   }
   if (progress) std::fprintf(stderr, "\n");
-  if (code == kExitOk)
+  if (code == app::kExitOk)
     std::fprintf(stderr, "icedem render: %d frames in %s (%d of %d bonds broken)\n", nframes,
                  out.c_str(), sim.bonds_broken(), sim.bonds_total());
   const double total_s = std::max(physics_s + drawing_s + png_s, 1e-12);
@@ -289,7 +293,7 @@ int cmd_render(int argc, char** argv) {
       if (std::system(cmd.c_str()) != 0) {
         std::fprintf(stderr, "icedem render: ffmpeg failed; the PNG frames are in %s\n",
                      out.c_str());
-        return code == kExitOk ? kExitFailed : code;
+        return code == app::kExitOk ? app::kExitFailed : code;
       }
       std::fprintf(stderr, "icedem render: video %s\n", (fs::path(out) / "render.mp4").c_str());
     }

@@ -9,7 +9,7 @@ int cmd_render(int, char**) {
   std::fprintf(
       stderr,
       "icedem was built without the front end (ICEDEM_FRONTEND=OFF); render is not available\n");
-  return kExitFailed;
+  return app::kExitFailed;
 }
 
 }  // namespace icedem::cli

@@ -20,11 +20,11 @@
 
 #include "analysis/floes.h"
 #include "analysis/waterline_load.h"
-#include "cli/args.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/csv.h"
 #include "cli/plots.h"
+#include "common/args.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
 
@@ -541,7 +541,8 @@ std::vector<double> parse_times(const std::string& s) {
   std::vector<double> t;
   for (const auto& v : parse_value_spec(s)) {
     const double x = as_number(v);
-    if (!(x >= 0)) throw ArgError("icedem report: --snapshots: '" + v + "' is not a time >= 0");
+    if (!(x >= 0))
+      throw app::ArgError("icedem report: --snapshots: '" + v + "' is not a time >= 0");
     t.push_back(x);
   }
   std::sort(t.begin(), t.end());
@@ -551,7 +552,7 @@ std::vector<double> parse_times(const std::string& s) {
 }  // namespace
 
 int cmd_report(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem report", "icedem report DIR [--snapshots T1,T2,...] [--view NAME] [--out FILE]",
       "Writes one self-contained HTML page (images embedded, no network) for a run folder\n"
       "(`icedem run --out DIR`), a sweep folder (sweep.csv) or a study folder (study.csv): the\n"
@@ -572,24 +573,24 @@ int cmd_report(int argc, char** argv) {
   std::vector<double> snaps;
   int sw = 0, sh = 0;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     dir = args.get("DIR");
     if (!fs::is_directory(dir))
-      throw ArgError("icedem report: " + dir.string() + " is not a folder");
+      throw app::ArgError("icedem report: " + dir.string() + " is not a folder");
     snaps = parse_times(args.get("snapshots"));
     char x = 0, extra = 0;
     if (std::sscanf(args.get("snapshot-size").c_str(), "%d%c%d%c", &sw, &x, &sh, &extra) != 3 ||
         x != 'x' || sw < 64 || sh < 64 || sw > 8192 || sh > 8192)
-      throw ArgError("icedem report: --snapshot-size must be WIDTHxHEIGHT, each 64..8192");
+      throw app::ArgError("icedem report: --snapshot-size must be WIDTHxHEIGHT, each 64..8192");
     out = args.has("out") ? fs::path(args.get("out")) : dir / "report.html";
     if (args.has("threads")) {
       const int t = args.integer("threads");
-      if (t < 1) throw ArgError("icedem report: --threads must be >= 1");
+      if (t < 1) throw app::ArgError("icedem report: --threads must be >= 1");
       omp_set_num_threads(t);
     }
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   const bool is_run = fs::exists(dir / "summary.json") || fs::exists(dir / "forces.csv");
   const bool is_sweep = fs::exists(dir / "sweep.csv");
@@ -600,7 +601,7 @@ int cmd_report(int argc, char** argv) {
                  "a run, sweep or "
                  "study folder\n",
                  dir.c_str());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
 
   Page pg;
@@ -687,12 +688,12 @@ int cmd_report(int argc, char** argv) {
     write_file_atomic(out.string(), html.str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem report: %s\n", e.what());
-    return kExitFailed;
+    return app::kExitFailed;
   }
   std::printf("icedem report: %s (%zu part(s), %zu missing)\n", out.c_str(), pg.present.size(),
               pg.missing.size());
   for (const auto& m : pg.missing) std::printf("  missing: %s\n", m.c_str());
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

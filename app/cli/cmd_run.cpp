@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/run_setup.h"
+#include "common/args.h"
+#include "common/run_setup.h"
 #include "output/run_recorder.h"
 #include "output/vtk_writer.h"
 #include "sim/checkpoint.h"
@@ -74,7 +74,7 @@ int stopped_by_write_failure(const char* what, const std::string& out, double t,
     std::fprintf(stderr,
                  "icedem run: no checkpoint was written before it stopped "
                  "(run.checkpoint_wall_interval, run.checkpoint_interval)\n");
-  return kExitFailed;
+  return app::kExitFailed;
 }
 
 // The calibration the run made (or found cached), on the terminal.
@@ -109,7 +109,7 @@ void print_material(const Params& p, const MaterialDerivation& m) {
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem run",
       "icedem run SCENE [--out DIR] [--set KEY=VALUE]... [--threads N] | icedem run --resume DIR",
       "Simulates SCENE headless. Writes forces.csv, breaks.csv, energy.csv, hull_loads.csv,\n"
@@ -133,47 +133,47 @@ int cmd_run(int argc, char** argv) {
   args.flag("quiet", "no progress line even on a terminal");
   args.flag("strict-energy",
             "stop with exit code 3 at the first energy-watch event (summary.json energy_watch)");
-  std::unique_ptr<RunSetup> setup;
+  std::unique_ptr<app::RunSetup> setup;
   std::vector<uint8_t> ckpt;
   std::string scene, out;
   double until = -1, vtk_every = 0;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     if (args.has("threads")) {
       const int t = args.integer("threads");
-      if (t < 1) throw ArgError("icedem run: --threads must be >= 1");
+      if (t < 1) throw app::ArgError("icedem run: --threads must be >= 1");
       omp_set_num_threads(t);
     }
     if (args.has("until")) until = args.number("until");
     if (args.has("vtk-every")) {
       vtk_every = args.number("vtk-every");
-      if (!(vtk_every > 0)) throw ArgError("icedem run: --vtk-every must be > 0 (s)");
+      if (!(vtk_every > 0)) throw app::ArgError("icedem run: --vtk-every must be > 0 (s)");
     }
     if (args.has("resume")) {
       out = args.get("resume");
       scene = (fs::path(out) / "scene.toml").string();
       for (const auto& s : args.all("set"))
         if (s.rfind("run.duration=", 0) != 0)
-          throw ArgError(
+          throw app::ArgError(
               "icedem run --resume: only --set run.duration=... may change on resume, not '" + s +
               "'");
       ckpt = read_checkpoint_file((fs::path(out) / "checkpoint.bin").string());
     } else {
       if (args.get("SCENE").empty())
-        throw ArgError("icedem run: missing argument SCENE (or --resume DIR)");
+        throw app::ArgError("icedem run: missing argument SCENE (or --resume DIR)");
       scene = args.get("SCENE");
       out = args.has("out") ? args.get("out") : "out/" + fs::path(scene).stem().string();
     }
-    setup = make_run_setup(scene, args.all("set"));
-  } catch (const ArgError& e) {
+    setup = app::make_run_setup(scene, args.all("set"));
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const SetupError& e) {
+    return app::kExitBadInput;
+  } catch (const app::SetupError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const CheckpointError& e) {
     std::fprintf(stderr, "icedem run: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   Simulation& sim = *setup->sim;
   const Params& p = sim.params();
@@ -201,13 +201,13 @@ int cmd_run(int argc, char** argv) {
     write_file_atomic((fs::path(out) / "scene.toml").string(), to_toml(p));
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem run: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const CheckpointError& e) {
     std::fprintf(stderr, "icedem run: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   } catch (const SceneError& e) {
     std::fprintf(stderr, "icedem run: %s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   std::unique_ptr<VtkSeries> vtk;
   double next_vtk = 0;
@@ -216,7 +216,7 @@ int cmd_run(int argc, char** argv) {
       vtk = std::make_unique<VtkSeries>((fs::path(out) / "vtk").string());
     } catch (const VtkError& e) {
       std::fprintf(stderr, "icedem run: %s\n", e.what());
-      return kExitBadInput;
+      return app::kExitBadInput;
     }
     next_vtk = vtk_every * std::ceil(sim.time() / vtk_every - 1e-9);
   }
@@ -252,7 +252,7 @@ int cmd_run(int argc, char** argv) {
   const long long start_steps = sim.steps();
   double checkpoint_t = ckpt.empty() ? -1 : sim.time();  // s, time of the newest intact checkpoint
   std::string status = "complete", why;
-  int code = kExitOk;
+  int code = app::kExitOk;
   auto wall_now = [&] {
     return drv.wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
   };
@@ -303,13 +303,13 @@ int cmd_run(int argc, char** argv) {
                           "energy event at t = %.4f s: the balance moved by %+.4g J (%s)", ev.t_s,
                           ev.size_j, ev.part.c_str());
             status = std::string("diverged: ") + buf + " (--strict-energy)";
-            code = kExitDiverged;
+            code = app::kExitDiverged;
             break;
           }
         }
         if (sim.diverged(&why)) {
           status = "diverged: " + why;
-          code = kExitDiverged;
+          code = app::kExitDiverged;
           break;
         }
         const bool by_time = sim.time() >= next_ck - 1e-9 * interval;
@@ -327,7 +327,7 @@ int cmd_run(int argc, char** argv) {
       }
       if (g_stop) {
         status = "interrupted at t = " + std::to_string(sim.time()) + " s";
-        code = kExitFailed;
+        code = app::kExitFailed;
         break;
       }
       if (progress && Clock::now() - last_print > std::chrono::milliseconds(500)) {
@@ -340,25 +340,25 @@ int cmd_run(int argc, char** argv) {
       }
     }
     if (progress) std::fprintf(stderr, "\n");
-    if (vtk && code == kExitOk) vtk->write(sim.view(), sim.time());
+    if (vtk && code == app::kExitOk) vtk->write(sim.view(), sim.time());
     if (vtk) vtk->finish();
-    if (code == kExitOk && stop_at < duration) {
+    if (code == app::kExitOk && stop_at < duration) {
       status = "stopped at t = " + std::to_string(sim.time()) + " s (--until)";
-      code = kExitFailed;
+      code = app::kExitFailed;
     }
     const double wall = wall_now();
-    if (code == kExitFailed) {
+    if (code == app::kExitFailed) {
       DriverState snap = drv;
       snap.wall_before = wall;
       save_checkpoint(out, sim, *rec, snap);
       checkpoint_t = sim.time();
     }
-    rec->finish(sim, code == kExitOk, status, wall, threads, fs::absolute(scene).string());
+    rec->finish(sim, code == app::kExitOk, status, wall, threads, fs::absolute(scene).string());
     std::fprintf(stderr,
                  "icedem run: %s after %lld steps in %s; %d of %d bonds broken; results in %s\n",
                  status.c_str(), sim.steps(), format_duration(wall).c_str(), sim.bonds_broken(),
                  sim.bonds_total(), out.c_str());
-    if (code == kExitFailed)
+    if (code == app::kExitFailed)
       std::fprintf(stderr,
                    "icedem run: checkpoint written; continue with: icedem run --resume %s\n",
                    out.c_str());

@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <string>
 
-#include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/run_setup.h"
+#include "common/args.h"
+#include "common/run_setup.h"
 #include "scene/memory_estimate.h"
 
 namespace icedem::cli {
 
 int cmd_scene(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem scene",
       "icedem scene check SCENE [--set KEY=VALUE]... | icedem scene keys [--markdown]",
       "check: validates SCENE, builds it, and prints particle and bond counts, the time step\n"
@@ -21,7 +21,7 @@ int cmd_scene(int argc, char** argv) {
   args.option("set", "KEY=VALUE", "", "override a scene key", true);
   args.flag("markdown", "print the key table as Markdown (keys)");
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     const std::string action = args.get("ACTION");
     if (action == "keys") {
       const auto table = key_table();
@@ -35,12 +35,13 @@ int cmd_scene(int argc, char** argv) {
           std::printf("%-26s %-8s %-14s %s\n    %s\n", k.key.c_str(), k.unit.c_str(),
                       k.default_value.c_str(), k.type.c_str(), k.description.c_str());
       }
-      return kExitOk;
+      return app::kExitOk;
     }
     if (action != "check")
-      throw ArgError("icedem scene: unknown action '" + action + "' (expected check or keys)");
-    if (args.get("SCENE").empty()) throw ArgError("icedem scene check: missing argument SCENE");
-    auto setup = make_run_setup(args.get("SCENE"), args.all("set"));
+      throw app::ArgError("icedem scene: unknown action '" + action + "' (expected check or keys)");
+    if (args.get("SCENE").empty())
+      throw app::ArgError("icedem scene check: missing argument SCENE");
+    auto setup = app::make_run_setup(args.get("SCENE"), args.all("set"));
     const Simulation& sim = *setup->sim;
     const Params& p = sim.params();
     const double steps = p.run.duration / sim.dt();
@@ -63,14 +64,14 @@ int cmd_scene(int argc, char** argv) {
     if (p.ship.enabled)
       std::printf("ship             waterline stem at x = %.2f m (ship frame), bow length %.2f m\n",
                   sim.waterline_stem_x(), sim.bow_length());
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const SetupError& e) {
+    return app::kExitBadInput;
+  } catch (const app::SetupError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
-  return kExitOk;
+  return app::kExitOk;
 }
 
 }  // namespace icedem::cli

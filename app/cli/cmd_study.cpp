@@ -14,11 +14,11 @@
 #include <numeric>
 #include <sstream>
 
-#include "cli/args.h"
 #include "cli/batch_options.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
+#include "common/args.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
 
@@ -57,7 +57,7 @@ std::string pct(double e) {
 }  // namespace
 
 int cmd_study(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem study",
       "icedem study SCENE --vary KEY=LIST [--vary ...] [--jobs N] [--set KEY=VALUE]... --out DIR",
       "A convergence study: runs SCENE for each value of the first --vary key (e.g. run.dt or\n"
@@ -76,18 +76,18 @@ int cmd_study(int argc, char** argv) {
 
   Batch batch;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     batch = parse_batch_options(args, "study", [](const std::vector<VaryAxis>& axes) {
       for (const auto& v : axes[0].values)
         if (!(as_number(v) > 0))
-          throw ArgError("icedem study: the refined key " + axes[0].key +
-                         " needs positive numbers, got '" + v + "'");
+          throw app::ArgError("icedem study: the refined key " + axes[0].key +
+                              " needs positive numbers, got '" + v + "'");
       if (axes[0].values.size() < 2)
-        throw ArgError("icedem study: the refined key needs at least two values");
+        throw app::ArgError("icedem study: the refined key needs at least two values");
     });
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   const std::vector<VaryAxis>& axes = batch.axes;
   const std::vector<CaseSpec>& cases = batch.cases;
@@ -474,7 +474,7 @@ int cmd_study(int argc, char** argv) {
     write_file_atomic((fs::path(out) / "study.md").string(), md.str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem study: %s\n", e.what());
-    return kExitFailed;
+    return app::kExitFailed;
   }
   std::printf("\n");
   for (const auto& v : verdicts) std::printf("icedem study: %s\n", v.c_str());
@@ -482,7 +482,7 @@ int cmd_study(int argc, char** argv) {
       "icedem study: study.csv, study_extrapolation.csv, study.md%s in %s; %d of %zu case(s) "
       "failed\n",
       have_png ? ", study.png" : "", out.c_str(), failed, cases.size());
-  return failed ? kExitFailed : kExitOk;
+  return failed ? app::kExitFailed : app::kExitOk;
 }
 
 }  // namespace icedem::cli

@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "analysis/statistics.h"
-#include "cli/args.h"
 #include "cli/batch_options.h"
 #include "cli/case_runner.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
+#include "common/args.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
 
@@ -53,7 +53,7 @@ std::string lindqvist_ice_note(const std::vector<Reference>& refs, const Referen
 }  // namespace
 
 int cmd_sweep(int argc, char** argv) {
-  Args args(
+  app::Args args(
       "icedem sweep",
       "icedem sweep SCENE --vary KEY=LIST_OR_RANGE [--vary ...] [--jobs N] [--set KEY=VALUE]... "
       "--out DIR",
@@ -76,15 +76,15 @@ int cmd_sweep(int argc, char** argv) {
   Batch batch;
   ReferenceAssumptions ra;
   try {
-    if (!args.parse(argc, argv)) return kExitOk;
+    if (!args.parse(argc, argv)) return app::kExitOk;
     ra.flexural_strength_pa = args.number("sigma-f");
     ra.youngs_modulus_pa = args.number("ice-modulus");
     if (!(ra.flexural_strength_pa > 0) || !(ra.youngs_modulus_pa > 0))
-      throw ArgError("icedem sweep: --sigma-f and --ice-modulus must be > 0");
+      throw app::ArgError("icedem sweep: --sigma-f and --ice-modulus must be > 0");
     batch = parse_batch_options(args, "sweep");
-  } catch (const ArgError& e) {
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
+    return app::kExitBadInput;
   }
   const std::vector<VaryAxis>& axes = batch.axes;
   const std::vector<CaseSpec>& cases = batch.cases;
@@ -157,7 +157,7 @@ int cmd_sweep(int argc, char** argv) {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "icedem sweep: %s\n", e.what());
-    return kExitFailed;
+    return app::kExitFailed;
   }
 
   // The table on stdout.
@@ -389,7 +389,7 @@ int cmd_sweep(int argc, char** argv) {
         f.slope_stderr, f.r2, f.n);
   std::printf("\nicedem sweep: %s%s and README.md in %s; %d of %zu case(s) failed\n", "sweep.csv",
               have_png ? ", sweep.png" : "", out.c_str(), failed, cases.size());
-  return failed ? kExitFailed : kExitOk;
+  return failed ? app::kExitFailed : app::kExitOk;
 }
 
 }  // namespace icedem::cli

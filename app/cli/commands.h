@@ -2,12 +2,9 @@
 // process exit code: 0 done, 1 failed, 2 bad input, 3 the run diverged.
 #pragma once
 
-namespace icedem::cli {
+#include "common/exit_codes.h"
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitDiverged = 3;
+namespace icedem::cli {
 
 int cmd_run(int argc, char** argv);  // cmd_run.cpp
 int cmd_render(int argc,

@@ -45,7 +45,7 @@ void usage(FILE* out) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     usage(stderr);
-    return icedem::cli::kExitBadInput;
+    return icedem::app::kExitBadInput;
   }
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
@@ -56,5 +56,5 @@ int main(int argc, char** argv) {
     if (cmd == c.name) return c.run(argc - 2, argv + 2);
   std::fprintf(stderr, "icedem: unknown command '%s'\n\n", cmd.c_str());
   usage(stderr);
-  return icedem::cli::kExitBadInput;
+  return icedem::app::kExitBadInput;
 }

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "cli/plots.h"
-#include "cli/run_setup.h"
+#include "common/run_setup.h"
 #include "geometry/mesh.h"
 #include "render/camera.h"
 #include "render/image.h"
@@ -57,10 +57,10 @@ bool render_snapshots(const std::string& scene, const std::vector<double>& times
     *error = "unknown view '" + view + "'; valid views: " + render::view_names_joined();
     return false;
   }
-  std::unique_ptr<RunSetup> setup;
+  std::unique_ptr<app::RunSetup> setup;
   try {
-    setup = make_run_setup(scene, {});
-  } catch (const SetupError& e) {
+    setup = app::make_run_setup(scene, {});
+  } catch (const app::SetupError& e) {
     *error = e.what();
     return false;
   }

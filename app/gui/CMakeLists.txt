@@ -3,4 +3,4 @@
 add_executable(icedem-gui main.cpp script.cpp sim_runner.cpp snapshot.cpp)
 target_compile_options(icedem-gui PRIVATE ${ICEDEM_WARNINGS})
 target_compile_definitions(icedem-gui PRIVATE ICEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(icedem-gui PRIVATE icedem_cli icedem_render icedem_context_glfw)
+target_link_libraries(icedem-gui PRIVATE icedem_app_common icedem_render icedem_context_glfw)

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/args.h"
-#include "cli/commands.h"
+#include "common/args.h"
+#include "common/exit_codes.h"
 #include "context/context.h"
 #include "gui/script.h"
 #include "gui/sim_runner.h"
@@ -122,7 +122,7 @@ bool parse_size(const std::string& s, int* w, int* h) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args(
+  app::Args args(
       "icedem-gui",
       "icedem-gui [SCENE] [--set KEY=VALUE]... [--view NAME] [--color FIELD]\n"
       "           [--size WxH] [--frames N --screenshot FILE]",
@@ -152,37 +152,37 @@ int main(int argc, char** argv) {
   double speed = 1;
   std::vector<gui::ScriptAction> script;
   try {
-    if (!args.parse(argc - 1, argv + 1)) return cli::kExitOk;
+    if (!args.parse(argc - 1, argv + 1)) return app::kExitOk;
     scene_path = args.get("SCENE");
     if (scene_path.empty())
       scene_path = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
     view_name = args.get("view");
     if (!render::is_view_name(view_name))
-      throw cli::ArgError("icedem-gui: unknown view '" + view_name +
+      throw app::ArgError("icedem-gui: unknown view '" + view_name +
                           "'; valid views: " + render::view_names_joined());
     if (!render::parse_field(args.get("color"), &opt.field))
-      throw cli::ArgError("icedem-gui: unknown --color '" + args.get("color") + "'");
+      throw app::ArgError("icedem-gui: unknown --color '" + args.get("color") + "'");
     if (!parse_size(args.get("size"), &win_w, &win_h))
-      throw cli::ArgError("icedem-gui: --size must be WIDTHxHEIGHT within 1..16384");
+      throw app::ArgError("icedem-gui: --size must be WIDTHxHEIGHT within 1..16384");
     frames = args.integer("frames");
     opt.selected = args.integer("select");
     threads = args.integer("threads");
-    if (threads < 0) throw cli::ArgError("icedem-gui: --threads must be >= 0");
+    if (threads < 0) throw app::ArgError("icedem-gui: --threads must be >= 0");
     speed = args.number("speed");
-    if (frames < 0) throw cli::ArgError("icedem-gui: --frames must be >= 0");
+    if (frames < 0) throw app::ArgError("icedem-gui: --frames must be >= 0");
     if (args.has("script")) script = gui::parse_script(args.get("script"));
     if (args.has("screenshot") && frames == 0 && script.empty())
-      throw cli::ArgError("icedem-gui: --screenshot needs --frames N or --script");
+      throw app::ArgError("icedem-gui: --screenshot needs --frames N or --script");
     params = load_scene(scene_path, args.all("set"));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "icedem-gui: %s\n", e.what());
-    return cli::kExitBadInput;
-  } catch (const cli::ArgError& e) {
+    return app::kExitBadInput;
+  } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return cli::kExitBadInput;
+    return app::kExitBadInput;
   } catch (const SceneError& e) {
     std::fprintf(stderr, "icedem-gui: %s\n", e.what());
-    return cli::kExitBadInput;
+    return app::kExitBadInput;
   }
   const bool scripted = frames > 0 || !script.empty();
   const std::string shot_path = args.get("screenshot");
@@ -194,11 +194,11 @@ int main(int argc, char** argv) {
                                         win_h, &err);
   if (!window) {
     std::fprintf(stderr, "icedem-gui: %s\n", err.c_str());
-    return cli::kExitFailed;
+    return app::kExitFailed;
   }
   if (!gl::load(window->get_proc(), &err)) {
     std::fprintf(stderr, "icedem-gui: %s\n", err.c_str());
-    return cli::kExitFailed;
+    return app::kExitFailed;
   }
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -206,12 +206,12 @@ int main(int argc, char** argv) {
   ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     std::fprintf(stderr, "icedem-gui: the ImGui OpenGL 3 backend failed to start\n");
-    return cli::kExitFailed;
+    return app::kExitFailed;
   }
   render::Renderer renderer;
   if (!renderer.init(&err)) {
     std::fprintf(stderr, "icedem-gui: %s\n", err.c_str());
-    return cli::kExitFailed;
+    return app::kExitFailed;
   }
 
   gui::SimRunner runner(threads);
@@ -647,7 +647,7 @@ int main(int argc, char** argv) {
                      "icedem-gui: %d frames in %.2f s (%.1f ms a frame), simulated %.4f s; %s\n",
                      counted, wall, 1e3 * wall / std::max(1, counted), st.time, message.c_str());
       }
-      if (last && message.rfind("saved", 0) != 0) return cli::kExitFailed;
+      if (last && message.rfind("saved", 0) != 0) return app::kExitFailed;
       if (!shot_request.empty() && message.rfind("saved", 0) != 0) script_failed = true;
       if (!shot_request.empty()) std::fprintf(stderr, "icedem-gui: %s\n", message.c_str());
     }
@@ -659,10 +659,10 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
-    return cli::kExitBadInput;
+    return app::kExitBadInput;
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
-  return cli::kExitOk;
+  return app::kExitOk;
 }

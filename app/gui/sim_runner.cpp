@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "cli/run_setup.h"
+#include "common/run_setup.h"
 
 namespace icedem::gui {
 
@@ -179,10 +179,10 @@ void SimRunner::run() {
       const Params p = pending_params_;
       pending_build_ = false;
       lk.unlock();
-      std::unique_ptr<cli::RunSetup> fresh;
+      std::unique_ptr<app::RunSetup> fresh;
       std::string error;
       try {
-        fresh = cli::make_run_setup(p);
+        fresh = app::make_run_setup(p);
       } catch (const std::exception& e) {
         error = e.what();
       }

@@ -12,7 +12,7 @@
 #include "core/params.h"
 #include "gui/snapshot.h"
 
-namespace icedem::cli {
+namespace icedem::app {
 struct RunSetup;
 }
 
@@ -76,7 +76,7 @@ class SimRunner {
   Snapshot shared_;
   History history_;
   // Thread-only.
-  std::unique_ptr<cli::RunSetup> setup_;
+  std::unique_ptr<app::RunSetup> setup_;
   Snapshot work_;
   double bin_end_ = 0, acc_r_ = 0, acc_x_ = 0, acc_y_ = 0, acc_z_ = 0;
   long long acc_n_ = 0;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace icedem::cli {
+namespace icedem::app {
 
 struct ArgError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -50,4 +50,4 @@ class Args {
   std::map<std::string, std::vector<std::string>> values_;
 };
 
-}  // namespace icedem::cli
+}  // namespace icedem::app

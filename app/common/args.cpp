@@ -1,10 +1,10 @@
-#include "cli/args.h"
+#include "common/args.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
-namespace icedem::cli {
+namespace icedem::app {
 
 Args::Args(std::string command, std::string usage, std::string summary)
     : command_(std::move(command)), usage_(std::move(usage)), summary_(std::move(summary)) {
@@ -123,4 +123,4 @@ std::string Args::help() const {
   return o.str();
 }
 
-}  // namespace icedem::cli
+}  // namespace icedem::app

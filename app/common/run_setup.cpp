@@ -1,8 +1,8 @@
-#include "cli/run_setup.h"
+#include "common/run_setup.h"
 
 #include "scene/memory_estimate.h"
 
-namespace icedem::cli {
+namespace icedem::app {
 
 std::unique_ptr<RunSetup> make_run_setup(const Params& params) {
   auto s = std::make_unique<RunSetup>();
@@ -54,4 +54,4 @@ std::unique_ptr<RunSetup> make_run_setup(const std::string& scene,
   return make_run_setup(p);
 }
 
-}  // namespace icedem::cli
+}  // namespace icedem::app

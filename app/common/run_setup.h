@@ -11,7 +11,7 @@
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
-namespace icedem::cli {
+namespace icedem::app {
 
 struct SetupError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -37,4 +37,4 @@ std::unique_ptr<RunSetup> make_run_setup(const Params& params);
 Params material_params(const std::string& scene, const std::vector<std::string>& overrides,
                        MaterialDerivation* m);
 
-}  // namespace icedem::cli
+}  // namespace icedem::app
