@@ -5,32 +5,6 @@
 
 namespace icedem::render {
 
-StateView SyntheticScene::view() const {
-  StateView v;
-  v.time = time;
-  v.water_level = 0;
-  v.has_water = true;
-  v.n_particles = int(position.size());
-  v.position = position.data();
-  v.radius = radius.data();
-  v.velocity = velocity.data();
-  v.damage = damage.data();
-  v.broken = broken.data();
-  v.stress = stress.data();
-  v.n_bonds = int(bond_i.size());
-  v.bond_i = bond_i.data();
-  v.bond_j = bond_j.data();
-  v.bond_damage = bond_damage.data();
-  v.bond_state = bond_state.data();
-  v.bond_break_time = bond_break_time.data();
-  v.n_triangles = int(hull.size() / 3);
-  v.hull_vertices = hull.data();
-  v.triangle_pressure = pressure.data();
-  v.ship_position = ship_position;
-  v.ship_heading = ship_heading;
-  return v;
-}
-
 void SyntheticScene::set_bond(int b, float d, uint8_t state, double break_time) {
   bond_damage[b] = d;
   bond_state[b] = state;
@@ -79,6 +53,7 @@ SyntheticScene make_synthetic(int nx, int ny, int layers, double r, double hull_
                               bool damaged) {
   SyntheticScene s;
   s.time = 10.0;
+  s.has_water = true;  // water level z = 0
   const double d = 2 * r;
   const double y0 = -0.5 * d * (ny - 1);
   auto id = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };

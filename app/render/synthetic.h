@@ -4,26 +4,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "view/state_view.h"
+#include "view/state_copy.h"
 
 namespace icedem::render {
 
-struct SyntheticScene {
-  double time = 0;
-  std::vector<Vec3> position, velocity;
-  std::vector<double> radius;
-  std::vector<float> damage, stress;
-  std::vector<int32_t> broken;
-  std::vector<int32_t> bond_i, bond_j;
-  std::vector<float> bond_damage;
-  std::vector<uint8_t> bond_state;
-  std::vector<double> bond_break_time;
-  std::vector<Vec3> hull;        // 3 per triangle
-  std::vector<double> pressure;  // per triangle
-  Vec3 ship_position;
-  double ship_heading = 0;
-
-  StateView view() const;  // points into this object
+struct SyntheticScene : StateCopy {
   // Sets a bond's damage and state and refreshes its particles' damage/broken fields.
   void set_bond(int b, float damage, uint8_t state, double break_time);
   void refresh_particles();  // damage, broken, stress from the bonds

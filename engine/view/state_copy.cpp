@@ -1,6 +1,6 @@
-#include "gui/snapshot.h"
+#include "view/state_copy.h"
 
-namespace icedem::gui {
+namespace icedem {
 
 namespace {
 template <class T>
@@ -16,7 +16,7 @@ const T* ptr(const std::vector<T>& v) {
 }
 }  // namespace
 
-void Snapshot::copy_from(const StateView& v) {
+void StateCopy::copy_from(const StateView& v) {
   time = v.time;
   water_level = v.water_level;
   has_water = v.has_water;
@@ -37,7 +37,7 @@ void Snapshot::copy_from(const StateView& v) {
   ship_heading = v.ship_heading;
 }
 
-StateView Snapshot::view() const {
+StateView StateCopy::view() const {
   StateView v;
   v.time = time;
   v.water_level = water_level;
@@ -55,7 +55,7 @@ StateView Snapshot::view() const {
   v.bond_damage = ptr(bond_damage);
   v.bond_state = ptr(bond_state);
   v.bond_break_time = ptr(bond_break_time);
-  v.n_triangles = int(pressure.size());
+  v.n_triangles = int(hull.size() / 3);
   v.hull_vertices = ptr(hull);
   v.triangle_pressure = ptr(pressure);
   v.ship_position = ship_position;
@@ -63,4 +63,4 @@ StateView Snapshot::view() const {
   return v;
 }
 
-}  // namespace icedem::gui
+}  // namespace icedem
