@@ -9,7 +9,7 @@
 namespace icedem::render {
 
 struct SyntheticScene : StateCopy {
-  // Sets a bond's damage and state and refreshes its particles' damage/broken fields.
+  // Sets a bond's damage, state and break time; refresh_particles() then updates its particles.
   void set_bond(int b, float damage, uint8_t state, double break_time);
   void refresh_particles();  // damage, broken, stress from the bonds
 };
