@@ -1,6 +1,10 @@
 // Helpers for tests that drive the icedem program: run it, read its files.
 #pragma once
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -95,6 +100,33 @@ inline std::filesystem::path temp_dir(const std::string& name) {
            ("icedem-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  return d;
+}
+
+// Runs `make(folder)` once for every process of a test pass that asks for `name`, and returns
+// the folder. CTest runs each test of a suite in a process of its own, so a suite's shared runs
+// (SetUpTestSuite) would otherwise be repeated by each of its tests. The folder is keyed by the
+// icedem binary's size and modification time, so a rebuilt binary never reuses an older one's
+// results; a lock file serialises the processes, and a marker written last says the runs are
+// complete (a process killed half-way leaves no marker, and the next one starts again).
+inline std::filesystem::path shared_runs(
+    const std::string& name, const std::function<void(const std::filesystem::path&)>& make) {
+  namespace fs = std::filesystem;
+  struct stat st {};
+  ::stat(ICEDEM_BINARY, &st);
+  const fs::path d = fs::temp_directory_path() /
+                     ("icedem-shared-" + name + "-" + std::to_string(st.st_size) + "-" +
+                      std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec));
+  const std::string lock = d.string() + ".lock";
+  const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR, 0644);
+  if (fd >= 0) ::flock(fd, LOCK_EX);
+  if (!fs::exists(d / "complete")) {
+    fs::remove_all(d);
+    fs::create_directories(d);
+    make(d);
+    std::ofstream(d / "complete") << "1\n";
+  }
+  if (fd >= 0) ::close(fd);  // releases the lock
   return d;
 }
 

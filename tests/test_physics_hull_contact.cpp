@@ -78,7 +78,7 @@ Result touch(const HullGeometry& H, const Vec3& x, const Vec3& v = {}, const Shi
   P.vel[0] = v;
   Result res;
   res.s.force.assign(1, {});
-  res.s.yaw.assign(1, 0);
+  res.s.moment.assign(1, Vec3{});
   res.s.count.assign(1, 0);
   res.s.tri.assign(1, 0);
   res.s.fn.assign(1, 0);
@@ -233,6 +233,7 @@ TEST(PhysicsHullContact, ContactNormalTurnsWithShipHeading) {
   ShipPose pose;
   pose.position = {10, 5, -3};
   pose.heading = 0.5 * kPi;
+  pose.rot = rotation_z(pose.heading);
   const Vec3 q_ship{1 + kR - kDelta, 0.3, 0.4};  // over the +x face, in the ship frame
   const Vec3 x = pose.position + rotate_z(q_ship, pose.heading);
   expect_force(touch(H, x, {}, pose), rotate_z({1, 0, 0}, pose.heading), K * kDelta, "turned hull");

@@ -135,25 +135,33 @@ json read_json(const fs::path& p) {
 // figures, it has one.
 class TinyShipStages : public ::testing::Test {
  protected:
+  // The two runs are made once for the suite's three test processes (shared_runs); each
+  // process reads their exit codes and figures back from the folder.
   static void SetUpTestSuite() {
-    dir_ = new fs::path(temp_dir("no-steady"));
-    const std::string scene = source("tests/scenes/tiny-ship.toml");
-    code_short_ = icedem("run " + scene + " --threads 1 --out " + (*dir_ / "short").string(),
-                         (*dir_ / "short.log").string());
-    if (code_short_ != 0) return;
-    const json s = read_json(*dir_ / "short" / "summary.json");
-    if (!s["no_steady_stage"].is_object()) return;
-    need_length_ = s["no_steady_stage"]["needs_ice_length_m"];
-    need_duration_ = s["no_steady_stage"]["needs_duration_s"];
-    code_long_ = icedem("run " + scene + " --threads 1 --set ice.length=" + exact(need_length_) +
-                            " --set run.duration=" + exact(need_duration_) + " --out " +
-                            (*dir_ / "long").string(),
-                        (*dir_ / "long.log").string());
+    dir_ = new fs::path(shared_runs("no-steady", [](const fs::path& d) {
+      const std::string scene = source("tests/scenes/tiny-ship.toml");
+      const int code_short = icedem("run " + scene + " --threads 1 --out " + (d / "short").string(),
+                                    (d / "short.log").string());
+      int code_long = -1;
+      double length = 0, duration = 0;
+      if (code_short == 0) {
+        const json s = read_json(d / "short" / "summary.json");
+        if (s["no_steady_stage"].is_object()) {
+          length = s["no_steady_stage"]["needs_ice_length_m"];
+          duration = s["no_steady_stage"]["needs_duration_s"];
+          code_long = icedem("run " + scene + " --threads 1 --set ice.length=" + exact(length) +
+                                 " --set run.duration=" + exact(duration) + " --out " +
+                                 (d / "long").string(),
+                             (d / "long.log").string());
+        }
+      }
+      std::ofstream(d / "codes.txt") << code_short << " " << code_long << " " << exact(length)
+                                     << " " << exact(duration) << "\n";
+    }));
+    std::ifstream(*dir_ / "codes.txt") >> code_short_ >> code_long_ >> need_length_ >>
+        need_duration_;
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
-  }
+  static void TearDownTestSuite() { delete dir_; }
   static fs::path* dir_;
   static int code_short_, code_long_;
   static double need_length_, need_duration_;

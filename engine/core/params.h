@@ -55,13 +55,14 @@ struct WallParams {
 };
 
 struct WaterParams {
-  bool enabled = true;            // buoyancy and drag; gravity acts regardless
-  double density = 1025.0;        // kg/m^3
-  double level = 0.0;             // m, z of the free surface
-  double drag_coefficient = 0.5;  // C_d of a sphere, on the submerged frontal area
-  double rotational_drag = 0.05;  // C_r: torque = -C_r rho_w r^5 |w| w (submerged fraction)
-  double current_x = 0.0;         // m/s, current velocity
-  double current_y = 0.0;         // m/s
+  bool enabled = true;                   // buoyancy and drag; gravity acts regardless
+  double density = 1025.0;               // kg/m^3
+  double level = 0.0;                    // m, z of the free surface
+  double drag_coefficient = 0.5;         // C_d of a sphere, on the submerged frontal area
+  double rotational_drag = 0.05;         // C_r: torque = -C_r rho_w r^5 |w| w (submerged fraction)
+  double current_x = 0.0;                // m/s, current velocity
+  double current_y = 0.0;                // m/s
+  double kinematic_viscosity = 1.83e-6;  // m^2/s, sea water at 0 C (the free hull's R_ow)
 };
 
 struct BoundaryParams {
@@ -81,6 +82,27 @@ struct ShipParams {
   double start_gap = 1.0;    // m, open water between stem and ice edge at t = 0
   double y_offset = 0.0;     // m, lateral position of the track centre line
   double heave_speed = 0.0;  // m/s, vertical speed of the hull, + up (an indenter)
+  // The ship as a body (issue 16, ship/free_hull.h): "kinematic" moves it on its prescribed
+  // path at ship.speed; "free" integrates its six degrees of freedom under buoyancy, gravity,
+  // thrust, water and ice. The keys below are read only when it is free; a mass or centre of
+  // gravity left at 0 is derived (see the key table).
+  std::string motion = "kinematic";
+  double mass = 0;               // kg; 0 = the displacement at ship.draft
+  double cg_ahead_of_cb = 0;     // m, centre of gravity ahead of the centre of buoyancy; 0 = level
+  double cg_z = 0;               // m above the keel; 0 = at the water line its mass floats at
+  double gyradius_roll = 0.35;   // k_xx over the waterline beam
+  double gyradius_pitch = 0.25;  // k_yy over the waterline length
+  double gyradius_yaw = 0.25;    // k_zz over the waterline length
+  double heave_damping = 0.2;    // fraction of critical, linear, about the calm-water equilibrium
+  double pitch_damping = 0.2;    // fraction of critical
+  double roll_damping = 0.05;    // fraction of critical
+  double thrust = 0;             // N, constant thrust; 0 = not this mode
+  double power = 0;              // W delivered; thrust eta P / v capped at the bollard pull
+  double propulsive_efficiency = 0.5;  // eta_D
+  double bollard_pull = 0;             // N; 0 = from power and propeller_diameter
+  double propeller_diameter = 5.0;     // m, for the bollard-pull estimate
+  double form_factor = 0.2;            // k of the open-water resistance (ship/propulsion.h)
+  double heading_period = 30.0;        // s, natural period of the autopilot holding the heading
 };
 
 struct RunParams {

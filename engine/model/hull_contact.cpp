@@ -159,9 +159,7 @@ Vec3 pseudonormal(const HullGeometry& H, int t, Feature f) {
 namespace {
 
 Vec3 to_ship(const ShipPose& pose, const Vec3& q) {
-  const Vec3 rel = q - pose.position;
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  return {c * rel.x + s * rel.y, -s * rel.x + c * rel.y, rel.z};
+  return transpose_times(pose.rot, q - pose.position);
 }
 
 }  // namespace
@@ -260,16 +258,15 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
                                    HullContactScratch& s) {
   const int n = P.size();
   const double zeta = damping_ratio(wp.restitution);
-  const double c = std::cos(pose.heading), sn = std::sin(pose.heading);
+  const Mat3& R = pose.rot;
   double work = 0, dissipated = 0, elastic = 0, particle_work = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work, dissipated, elastic, particle_work)
   for (int i = 0; i < n; ++i) {
     s.count[i] = 0;
     s.force[i] = Vec3{};
-    s.yaw[i] = 0;
+    s.moment[i] = Vec3{};
     const double r = P.radius[i];
-    const Vec3 rel = P.pos[i] - pose.position;
-    const Vec3 q{c * rel.x + sn * rel.y, -sn * rel.x + c * rel.y, rel.z};  // ship frame
+    const Vec3 q = transpose_times(R, P.pos[i] - pose.position);  // ship frame
     if (q.x < H.lo.x - r || q.x > H.hi.x + r || q.y < H.lo.y - r || q.y > H.hi.y + r ||
         q.z < H.lo.z - r || q.z > H.hi.z + r)
       continue;
@@ -315,10 +312,9 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     const Vec3 nrm = dist > 1e-12 * r ? (q - best.point) * (sign / dist) : pn / norm(pn);
     const double overlap = r - sign * dist;
     // World frame: contact normal and the hull's velocity at the point.
-    const Vec3 nw{c * nrm.x - sn * nrm.y, sn * nrm.x + c * nrm.y, nrm.z};
-    const Vec3 pw_rel{c * best.point.x - sn * best.point.y, sn * best.point.x + c * best.point.y,
-                      best.point.z};
-    const Vec3 v_hull = pose.velocity + cross(Vec3{0, 0, pose.yaw_rate}, pw_rel);
+    const Vec3 nw = R * nrm;
+    const Vec3 pw_rel = R * best.point;
+    const Vec3 v_hull = pose.velocity + cross(pose.omega, pw_rel);
     const Vec3 v_rel = P.vel[i] + cross(P.omega[i], nw * -r) - v_hull;
     const double vn = dot(v_rel, nw);
     const Vec3 vt = v_rel - nw * vn;
@@ -337,7 +333,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     s.count[i] = 1;
     s.tri[i] = best_t;
     s.fn[i] = static_cast<float>(std::abs(fn));
-    s.yaw[i] = cross(pw_rel, -f).z;
+    s.moment[i] = cross(pw_rel, -f);
     P.force[i] += f;
     P.torque[i] += cross(nw * -r, ft);
     s.force[i] = -f;

@@ -15,6 +15,7 @@
 #pragma once
 #include <vector>
 
+#include "core/mat3.h"
 #include "core/params.h"
 #include "core/state.h"
 #include "geometry/mesh.h"
@@ -49,10 +50,11 @@ HullGeometry make_hull_geometry(const TriMesh& mesh, double cell);
 
 // The ship's pose and motion at one instant.
 struct ShipPose {
-  Vec3 position;        // world position of the ship origin (m)
-  double heading = 0;   // rad
-  Vec3 velocity;        // m/s of the origin
-  double yaw_rate = 0;  // rad/s
+  Vec3 position;       // world position of the ship origin (m)
+  Mat3 rot;            // ship frame to world; about z alone for a kinematic hull
+  double heading = 0;  // rad, the yaw of `rot` (attitude(rot).yaw)
+  Vec3 velocity;       // m/s of the origin
+  Vec3 omega;          // rad/s, world: the hull's angular velocity
 };
 
 // True when world point q lies inside the closed hull at `pose` (parity of the crossings of
@@ -65,7 +67,7 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
 
 struct HullContactScratch {
   std::vector<Vec3> force;     // on the hull from each particle, world (N)    n
-  std::vector<double> yaw;     // moment of that force about the ship origin (N m) n
+  std::vector<Vec3> moment;    // moment of that force about the ship origin, world (N m) n
   std::vector<uint8_t> count;  // 1 if the particle touches the hull, else 0   n
   std::vector<int32_t> tri;    // triangle holding the contact point           n
   std::vector<float> fn;       // normal force of the contact (N)              n

@@ -15,6 +15,7 @@
 
 #include "analysis/floes.h"
 #include "geometry/mesh.h"
+#include "ship/free_hull.h"
 
 namespace icedem {
 namespace fs = std::filesystem;
@@ -96,6 +97,7 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
   std::string header = "t,fx,fy,fz,resistance,yaw_moment,stem_travel,bonds_intact,bonds_broken";
   for (const char* name : kHullRegionNames) header += std::string(",resistance_") + name;
   for (const char* name : analysis::kIceStateNames) header += std::string(",resistance_") + name;
+  header += ",ship_speed,heave,roll,pitch,yaw";
   std::fprintf(forces_, "%s\n", header.c_str());
   std::fprintf(energy_,
                "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,"
@@ -156,6 +158,8 @@ void RunRecorder::emit(const ForceRow& r, const Energy& e) {
                r.bonds_broken);
   for (double v : r.resistance_by_region) std::fprintf(forces_, ",%.9g", v);
   for (double v : r.resistance_by_state) std::fprintf(forces_, ",%.9g", v);
+  std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g", r.motion.speed, r.motion.heave, r.motion.roll,
+               r.motion.pitch, r.motion.yaw);
   std::fputc('\n', forces_);
   std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t, e.kinetic,
                e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic, e.gravity,
@@ -269,6 +273,12 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   }
   write_file_atomic((fs::path(dir_) / "breaks.csv").string(), breaks);
 
+  // A free hull's stages follow from the travel it made, not from ship.speed.
+  if (sim.free_hull() && rows_.size() >= 2) {
+    std::vector<double> tt, ss;
+    for (const auto& r : rows_) tt.push_back(r.t), ss.push_back(r.stem_travel);
+    stages_ = analysis::find_stages(tt, ss, stage_input(sim));
+  }
   const analysis::RunStages& st = stages_;
   std::vector<double> t, res;
   for (const auto& r : rows_) t.push_back(r.t), res.push_back(r.resistance);
@@ -289,6 +299,33 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
     j["std_resistance"] = nullptr;
   }
   j["steady_samples"] = w.count;
+  // The ship's speed over the steady stage: a free hull makes its own (issue 16).
+  {
+    std::vector<double> v;
+    for (const auto& r : rows_) v.push_back(r.motion.speed);
+    j["mean_speed"] = !st.steady.empty && w.count > 0
+                          ? json(analysis::window_stats(t, v, st.steady).mean)
+                          : json(nullptr);
+  }
+  j["ship_motion"] = sim.params().ship.enabled ? json(sim.params().ship.motion) : json(nullptr);
+  if (const HullBody* b = sim.hull_body()) {
+    const HullBodyState& hs = *sim.hull_body_state();
+    j["ship_body"] = {
+        {"mass_kg", b->mass},
+        {"centre_of_gravity_m", {b->cg.x, b->cg.y, b->cg.z}},
+        {"equilibrium_draft_m", b->equilibrium_draft},
+        {"waterplane_area_m2", b->waterplane_area},
+        {"gm_transverse_m", b->gm_transverse},
+        {"gm_longitudinal_m", b->gm_longitudinal},
+        {"inertia_kg_m2", {b->inertia.x, b->inertia.y, b->inertia.z}},
+        {"added_mass_kg", {b->added_mass.x, b->added_mass.y, b->added_mass.z}},
+        {"added_inertia_kg_m2", {b->added_inertia.x, b->added_inertia.y, b->added_inertia.z}},
+        {"thrust_mode", b->thrust.mode == Thrust::Mode::kPower ? "power" : "constant"},
+        {"bollard_pull_N",
+         b->thrust.mode == Thrust::Mode::kPower ? json(b->thrust.bollard_pull) : json(nullptr)},
+        {"thrust_at_end_N", hs.thrust},
+        {"open_water_resistance_at_end_N", hs.open_water}};
+  }
   // The resistance by component over the steady stage: two flat tables whose entries are
   // steady-stage means in N, each summing to mean_resistance (up to rounding).
   auto component_means = [&](auto column, const auto& names) {

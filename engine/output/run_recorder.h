@@ -31,6 +31,7 @@ struct ForceRow {
   // The resistance by component (N), each summing to `resistance` (HullLoad's).
   double resistance_by_region[kHullRegions] = {};
   double resistance_by_state[analysis::kIceStates] = {};
+  ShipMotion motion;  // at the interval's end (not a mean): speed, heave and attitude
 };
 
 // The three stages of a run (seed Fig. 6), planned from the ship's motion and the geometry

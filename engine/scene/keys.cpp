@@ -134,6 +134,8 @@ const std::vector<Key>& keys() {
           "C_r: drag torque -C_r rho_w r^5 |w| w on the submerged fraction"),
       NUM("water.current_x", water.current_x, "m/s", any(), "current velocity, x"),
       NUM("water.current_y", water.current_y, "m/s", any(), "current velocity, y"),
+      NUM("water.kinematic_viscosity", water.kinematic_viscosity, "m^2/s", positive(),
+          "the water's viscosity, for a free hull's open-water resistance (sea water at 0 C)"),
       BOOL("boundary.enabled", boundary.enabled,
            "resisting boundary on the far edge and both sides (Fig. 1a)"),
       NUM("boundary.width", boundary.width, "m", non_negative(),
@@ -157,6 +159,46 @@ const std::vector<Key>& keys() {
       NUM("ship.heave_speed", ship.heave_speed, "m/s", any(),
           "vertical speed of the hull, + up: an indenter pressed into the ice (three-point "
           "bending)"),
+      STR("ship.motion", ship.motion,
+          "kinematic (on its path at ship.speed) or free (a rigid body in six degrees of freedom "
+          "under buoyancy, thrust, water and ice; it starts at ship.speed; README \"The ship as a "
+          "body\")"),
+      NUM("ship.mass", ship.mass, "kg", non_negative(),
+          "free hull: its mass; 0 = the displacement at ship.draft"),
+      NUM("ship.cg_ahead_of_cb", ship.cg_ahead_of_cb, "m", any(),
+          "free hull: centre of gravity ahead of the centre of buoyancy at the draft its mass "
+          "floats at; 0 = above it (the hull floats level), > 0 trims it by the bow"),
+      NUM("ship.cg_z", ship.cg_z, "m", non_negative(),
+          "free hull: centre of gravity above the keel; 0 = at the water line its mass floats "
+          "at (a centre of gravity on the keel is no ship)"),
+      NUM("ship.gyradius_roll", ship.gyradius_roll, "-", positive(),
+          "free hull: roll radius of gyration over the waterline beam"),
+      NUM("ship.gyradius_pitch", ship.gyradius_pitch, "-", positive(),
+          "free hull: pitch radius of gyration over the waterline length"),
+      NUM("ship.gyradius_yaw", ship.gyradius_yaw, "-", positive(),
+          "free hull: yaw radius of gyration over the waterline length"),
+      NUM("ship.heave_damping", ship.heave_damping, "-", non_negative(),
+          "free hull: linear heave damping, fraction of critical"),
+      NUM("ship.pitch_damping", ship.pitch_damping, "-", non_negative(),
+          "free hull: linear pitch damping, fraction of critical"),
+      NUM("ship.roll_damping", ship.roll_damping, "-", non_negative(),
+          "free hull: linear roll damping, fraction of critical"),
+      NUM("ship.thrust", ship.thrust, "N", non_negative(),
+          "free hull: constant thrust; 0 with no power = the thrust that holds ship.speed in "
+          "open water"),
+      NUM("ship.power", ship.power, "W", non_negative(),
+          "free hull: delivered power; thrust = eta P / v, capped at the bollard pull"),
+      NUM("ship.propulsive_efficiency", ship.propulsive_efficiency, "-", unit_open_closed(),
+          "free hull: eta_D, thrust power over delivered power"),
+      NUM("ship.bollard_pull", ship.bollard_pull, "N", non_negative(),
+          "free hull: thrust at rest; 0 = 0.78 (P D)^(2/3) kN (P in kW, D in m; Finnish-Swedish "
+          "ice class rules, one open propeller)"),
+      NUM("ship.propeller_diameter", ship.propeller_diameter, "m", positive(),
+          "free hull: D of the bollard-pull estimate"),
+      NUM("ship.form_factor", ship.form_factor, "-", non_negative(),
+          "free hull: k of the open-water resistance (1 + k) C_F(ITTC 1957) rho S v^2 / 2"),
+      NUM("ship.heading_period", ship.heading_period, "s", positive(),
+          "free hull: natural period of the autopilot's critically damped hold on the heading"),
       NUM("run.duration", run.duration, "s", positive(), "simulated time"),
       NUM("run.dt", run.dt, "s", non_negative(), "time step; 0 = automatic"),
       NUM("run.dt_safety", run.dt_safety, "-", unit_open_closed(),
@@ -419,6 +461,19 @@ void validate(const Params& p) {
                      "run.output_interval");
   if (p.ship.enabled && p.ship.hull.empty())
     throw SceneError("key 'ship.hull' is empty", "ship.hull");
+  if (p.ship.motion != "kinematic" && p.ship.motion != "free")
+    throw SceneError("key 'ship.motion' = \"" + p.ship.motion + "\": expected kinematic or free",
+                     "ship.motion");
+  if (p.ship.motion == "free" && p.ship.turn_radius != 0)
+    throw SceneError("key 'ship.turn_radius' = " + format_number(p.ship.turn_radius) +
+                         " with ship.motion = \"free\": a free hull holds a straight course "
+                         "(its autopilot keeps the initial heading); turning under a rudder is "
+                         "not built yet",
+                     "ship.turn_radius");
+  if (p.ship.motion == "free" && p.ship.heave_speed != 0)
+    throw SceneError("key 'ship.heave_speed' = " + format_number(p.ship.heave_speed) +
+                         " with ship.motion = \"free\": a free hull heaves by its own forces",
+                     "ship.heave_speed");
 }
 
 std::string hull_path(const Params& p) {

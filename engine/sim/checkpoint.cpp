@@ -100,6 +100,7 @@ void Simulation::save(ByteWriter& w) const {
       w.pod(m.wall_elastic);
   w.pod(m.boundary_elastic), w.pod(m.released);
   w.pod(m.last_stored), w.pod(m.step_residual), w.pod(m.step_residual_t);
+  w.pod(m.hb);  // the free hull's state (unused, and the same bits, for a kinematic one)
 }
 
 void Simulation::load(ByteReader& r) {
@@ -141,6 +142,7 @@ void Simulation::load(ByteReader& r) {
   std::memcpy(m.last_stored, r.pod<Row>().data(), sizeof m.last_stored);
   std::memcpy(m.step_residual, r.pod<Row>().data(), sizeof m.step_residual);
   std::memcpy(m.step_residual_t, r.pod<Row>().data(), sizeof m.step_residual_t);
+  m.hb = r.pod<HullBodyState>();
 }
 
 }  // namespace icedem

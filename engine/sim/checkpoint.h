@@ -18,7 +18,8 @@ struct CheckpointError : std::runtime_error {
 // 5: contact pairs store n x f_t (lever_torque), not the torque on i.
 // 6: one hull contact per sphere; the count of released boundary particles.
 // 7: forces rows carry the resistance by hull region and by ice state.
-constexpr uint32_t kCheckpointVersion = 7;
+// 8: the free hull's body state; HullLoad carries the ice's moment; forces rows the motions.
+constexpr uint32_t kCheckpointVersion = 8;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

@@ -13,6 +13,7 @@
 #include "model/hull_contact.h"
 #include "model/water_model.h"
 #include "search/pair_list.h"
+#include "ship/free_hull.h"
 #include "sim/simulation_impl.h"
 #include "sim/step_limit.h"
 
@@ -20,6 +21,14 @@ namespace icedem {
 
 ShipPose Simulation::Impl::pose(double time) const {
   ShipPose s;
+  if (free_hull) {  // where the body is now: a free hull has no prescribed path
+    s.rot = hb.rot;
+    s.heading = attitude(hb.rot).yaw;
+    s.position = origin_of(body, hb);
+    s.omega = omega_world(hb);
+    s.velocity = hb.velocity + cross(s.omega, s.position - hb.position);
+    return s;
+  }
   const double v = p.ship.speed, R = p.ship.turn_radius, vz = p.ship.heave_speed;
   if (R == 0) {
     s.position = origin0 + Vec3{v * time, 0, vz * time};
@@ -29,8 +38,9 @@ ShipPose Simulation::Impl::pose(double time) const {
     s.position = origin0 + Vec3{R * std::sin(th), R * (1 - std::cos(th)), vz * time};
     s.heading = th;
     s.velocity = {v * std::cos(th), v * std::sin(th), vz};
-    s.yaw_rate = v / R;
+    s.omega = {0, 0, v / R};
   }
+  s.rot = rotation_z(s.heading);
   return s;
 }
 
@@ -83,6 +93,11 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     }
     m.origin0 = {m.p.ice.start_x - m.p.ship.start_gap - m.stem_x, m.p.ship.y_offset,
                  m.p.water.level - m.p.ship.draft};
+    if (m.p.ship.motion == "free") {
+      m.free_hull = true;
+      m.body = make_hull_body(*hull_mesh, m.p);
+      m.hb = initial_state(m.body, m.origin0, m.p.ship.speed);
+    }
     // A ship that starts inside the ice has cut its channel already: spheres inside the
     // hull or touching it at t = 0 are removed, with their bonds.
     m.removed_at_start = remove_particles_in_hull(m.P, m.B, m.hull, pose(0));
@@ -115,7 +130,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   if (m.use_hull) {
     const int nt = hull_mesh->size();
     m.hs.force.assign(n, {});
-    m.hs.yaw.assign(n, 0);
+    m.hs.moment.assign(n, {});
     m.hs.count.assign(n, 0);
     m.hs.tri.assign(n, 0);
     m.hs.fn.assign(n, 0);
@@ -294,15 +309,13 @@ void Simulation::Impl::compute_forces() {
       ice_labels.update(P, B);
       labels_broken = broken, labels_released = released;
     }
-    const double c = std::cos(sp.heading), s = std::sin(sp.heading);
-    Vec3 fw{};
-    double yaw = 0;
+    Vec3 fw{}, moment{};
     for (double& v : load.resistance_by_region) v = 0;
     for (double& v : load.resistance_by_state) v = 0;
     for (int i = 0; i < n; ++i) {
       if (hs.count[i] == 0) continue;
       // This sphere's share of the resistance, -(force along the heading), by component.
-      const double share = -(c * hs.force[i].x + s * hs.force[i].y);
+      const double share = -transpose_times(sp.rot, hs.force[i]).x;
       load.resistance_by_region[tri_region[hs.tri[i]]] += share;
       load.resistance_by_state[ice_labels.state(i)] += share;
       // The hull has reached the resisting band here: the field it stands for ends.
@@ -314,13 +327,14 @@ void Simulation::Impl::compute_forces() {
         ++released;
       }
       fw += hs.force[i];
-      yaw += hs.yaw[i];
+      moment += hs.moment[i];
       tri_force[hs.tri[i]] += hs.fn[i];
     }
     load.force_world = fw;
-    load.force_ship = {c * fw.x + s * fw.y, -s * fw.x + c * fw.y, fw.z};
+    load.force_ship = transpose_times(sp.rot, fw);
     load.resistance = -load.force_ship.x;
-    load.yaw_moment = yaw;
+    load.moment_world = moment;
+    load.yaw_moment = moment.z;
     for (size_t k = 0; k < tri_force.size(); ++k) {
       const double pr = tri_force[k] / hull.area[k];
       tri_pressure[k] = pr;
@@ -328,6 +342,7 @@ void Simulation::Impl::compute_forces() {
       tri_peak[k] = std::max(tri_peak[k], pr);
     }
     ++tri_steps;
+    if (free_hull) evaluate_forces(body, hull.mesh, fw, moment, hb);
   }
   dissipated += diss;
 }
@@ -340,11 +355,16 @@ void Simulation::step() {
     m.kick(0.5 * m.dt);
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) m.P.pos[i] += m.P.vel[i] * m.dt;
+    if (m.free_hull) {  // the hull by the same velocity Verlet, with the forces of last step
+      kick(m.body, m.hb, 0.5 * m.dt);
+      drift(m.body, m.hb, m.dt);
+    }
   }
   m.t += m.dt;
   m.steps++;
   m.compute_forces();
   ScopedTimer timer(m.timers, Part::kIntegrate);
+  if (m.free_hull) kick(m.body, m.hb, 0.5 * m.dt);
   m.close_books(m.kick(0.5 * m.dt), false);
 }
 
@@ -439,7 +459,33 @@ double Simulation::ship_heading(double t) const {
   return impl_->pose(t).heading;
 }
 double Simulation::stem_travel(double t) const {
-  return impl_->p.ship.speed * t - impl_->p.ship.start_gap;
+  const Impl& m = *impl_;
+  if (m.free_hull && t == m.t) {
+    // Measured: the waterline stem's advance along the initial heading (+x) past the ice edge.
+    const ShipPose sp = m.pose(m.t);
+    return sp.position.x + (sp.rot * Vec3{m.stem_x, 0, m.p.ship.draft}).x - m.p.ice.start_x;
+  }
+  return m.p.ship.speed * t - m.p.ship.start_gap;
+}
+ShipMotion Simulation::ship_motion() const {
+  const Impl& m = *impl_;
+  ShipMotion out;
+  if (!m.use_hull) return out;
+  const ShipPose sp = m.pose(m.t);
+  const Attitude a = attitude(sp.rot);
+  out.roll = a.roll + 0.0, out.pitch = a.pitch + 0.0, out.yaw = a.yaw + 0.0;  // no "-0" in the CSV
+  out.heave = sp.position.z - m.origin0.z;
+  out.speed = transpose_times(sp.rot, m.free_hull ? m.hb.velocity : sp.velocity).x;
+  return out;
+}
+bool Simulation::free_hull() const {
+  return impl_->free_hull;
+}
+const HullBody* Simulation::hull_body() const {
+  return impl_->free_hull ? &impl_->body : nullptr;
+}
+const HullBodyState* Simulation::hull_body_state() const {
+  return impl_->free_hull ? &impl_->hb : nullptr;
 }
 double Simulation::bow_length() const {
   return impl_->bow_len;
@@ -543,7 +589,7 @@ StateView Simulation::view() {
     for (int t = 0; t < nt; ++t)
       for (int k = 0; k < 3; ++k)
         m.hull_world[3 * t + k] =
-            sp.position + rotate_z(m.hull.mesh.vertices[m.hull.mesh.tris[t][k]], sp.heading);
+            sp.position + sp.rot * m.hull.mesh.vertices[m.hull.mesh.tris[t][k]];
     v.n_triangles = nt;
     v.hull_vertices = m.hull_world.data();
     v.triangle_pressure = m.tri_pressure.data();

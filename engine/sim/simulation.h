@@ -16,6 +16,8 @@
 namespace icedem {
 
 struct TriMesh;
+struct HullBody;
+struct HullBodyState;
 class ByteWriter;
 class ByteReader;
 
@@ -24,13 +26,22 @@ struct HullLoad {
   Vec3 force_world;       // N, sum of ice forces on the hull, world frame
   Vec3 force_ship;        // N, ship frame: x forward, y port, z up
   double resistance = 0;  // N, force opposing the motion (positive resists)
-  double yaw_moment = 0;  // N m about the ship's vertical axis through its origin
+  double yaw_moment = 0;  // N m about the vertical through the ship's origin (moment_world.z)
+  Vec3 moment_world;      // N m, the ice's moment about the ship's origin, world frame
   // The resistance by component (issue 14 item 2), N; each sums to `resistance` up to
   // rounding. By the hull region holding the contact point (geometry/hull_regions.h)...
   double resistance_by_region[kHullRegions] = {};
   // ...and by the state of the sphere that pushes: joined to the level ice, or a broken
   // piece (analysis/level_ice.h).
   double resistance_by_state[analysis::kIceStates] = {};
+};
+
+// The ship's motion at one instant (forces.csv): for a kinematic hull its prescribed values.
+struct ShipMotion {
+  double speed = 0;  // m/s, surge: the centre of gravity's (the origin's when kinematic) velocity
+                     // along the ship's x axis
+  double heave = 0;  // m, rise of the ship's origin from where it started
+  double roll = 0, pitch = 0, yaw = 0;  // rad (core/mat3.h attitude: pitch + bow down)
 };
 
 // Time step: the stated stable limit and what sets it.
@@ -85,7 +96,16 @@ class Simulation {
   long long triangle_stat_steps() const;
   void reset_triangle_stats();
 
-  // Ship kinematics at time t.
+  // The ship as a body (ship.motion = "free"): what it is and where it is; null when the
+  // hull is kinematic.
+  bool free_hull() const;
+  ShipMotion ship_motion() const;
+  const HullBody* hull_body() const;
+  const HullBodyState* hull_body_state() const;
+
+  // Ship kinematics at time t. A free hull is where it is now, whatever t; its stem_travel is
+  // measured at t = time() and estimated at ship.speed for other times (the stage planner's
+  // first guess, which the recorder replaces by the measured record).
   Vec3 ship_position(double t) const;   // origin (keel, midships), world (m)
   double ship_heading(double t) const;  // rad
   double stem_travel(double t) const;   // m the waterline stem has moved past the ice edge

@@ -8,6 +8,7 @@
 #include "geometry/ice_cover.h"
 #include "model/hull_contact.h"
 #include "search/pair_list.h"
+#include "ship/free_hull.h"
 #include "sim/simulation.h"
 
 namespace icedem {
@@ -32,10 +33,13 @@ struct Simulation::Impl {
   int labels_broken = -1, labels_released = -1;         // broken and released at the last labelling
   std::vector<double> tri_pressure, tri_sum, tri_peak;  // Pa
   long long tri_steps = 0;
-  double stem_x = 0;         // ship frame x of the waterline stem (m)
-  double bow_len = 0;        // m, stem to full beam at the waterline
-  double wl_len = 0;         // m, stem to stern at the waterline
-  Vec3 origin0;              // ship origin at t = 0 (m)
+  double stem_x = 0;       // ship frame x of the waterline stem (m)
+  double bow_len = 0;      // m, stem to full beam at the waterline
+  double wl_len = 0;       // m, stem to stern at the waterline
+  Vec3 origin0;            // ship origin at t = 0 (m)
+  bool free_hull = false;  // ship.motion = "free": the hull is a body (ship/free_hull.h)
+  HullBody body;
+  HullBodyState hb;
   int removed_at_start = 0;  // spheres removed because the hull started on them
 
   double t = 0, dt = 0;

@@ -1,0 +1,87 @@
+// `icedem run` with a free hull (issue 16): any scene runs free with one --set; forces.csv and
+// summary.json carry the motions; a resumed free run is bit-identical; bad input is refused
+// naming the key.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_helpers.h"
+
+namespace icedem {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScene = test::source("tests/scenes/tiny-ship.toml");
+
+// The tiny ship (16.4 t) run free into 0.4 m ice at 1.5 m/s under the thrust that holds 1.5
+// m/s in open water: the ice slows it (the thrust is tens of newtons against tens of
+// kilonewtons of ice) and lifts its bow: it heaves up and pitches bow up (pitch < 0).
+TEST(FreeHullRun, AnySceneRunsFreeWithOneSetAndTheIceSlowsAndLiftsTheShip) {
+  const fs::path d = test::temp_dir("free-run");
+  ASSERT_EQ(test::icedem("run " + kScene + " --set ship.motion=free --threads 1 --out " +
+                             (d / "run").string(),
+                         (d / "log").string()),
+            0)
+      << test::slurp(d / "log");
+  const test::Csv c = test::read_csv(d / "run" / "forces.csv");
+  ASSERT_GT(c.rows.size(), 10u);
+  const auto& first = c.rows.front();
+  const auto& last = c.rows.back();
+  EXPECT_NEAR(first[c.col("ship_speed")], 1.5, 1e-3);  // no ice yet in the first row
+  EXPECT_LT(last[c.col("ship_speed")], 0.9 * 1.5);
+  EXPECT_GT(last[c.col("heave")], 0.01);
+  EXPECT_LT(last[c.col("pitch")], -0.005);
+  // The travel in forces.csv is the travel the ship made, short of the kinematic hull's
+  // 1.5 t - gap: the thrust (150 N on 16.4 t) can raise the speed by 0.01 m/s at most in the
+  // run, so over the second half the speed stays below the middle row's + 0.01 m/s.
+  const double t_end = last[c.col("t")];
+  const double v_mid = c.rows[c.rows.size() / 2][c.col("ship_speed")];
+  EXPECT_LT(last[c.col("stem_travel")], 1.5 * t_end - 0.05 - (1.5 - v_mid - 0.01) * t_end / 2);
+  const auto j = nlohmann::json::parse(test::slurp(d / "run" / "summary.json"));
+  EXPECT_EQ(j["ship_motion"], "free");
+  EXPECT_NEAR(j["ship_body"]["equilibrium_draft_m"].get<double>(), 0.9, 1e-6);
+  EXPECT_EQ(j["ship_body"]["thrust_mode"], "constant");
+  fs::remove_all(d);
+}
+
+TEST(FreeHullRun, StoppedAndResumedFreeRunIsBitIdentical) {
+  const fs::path d = test::temp_dir("free-resume");
+  const std::string free = " --set ship.motion=free --set run.duration=0.5 --threads 1";
+  ASSERT_EQ(test::icedem("run " + kScene + free + " --out " + (d / "whole").string()), 0);
+  ASSERT_EQ(test::icedem("run " + kScene + free + " --until 0.25 --out " + (d / "split").string()),
+            1);
+  ASSERT_EQ(test::icedem("run --threads 1 --resume " + (d / "split").string()), 0);
+  EXPECT_EQ(test::slurp(d / "whole" / "forces.csv"), test::slurp(d / "split" / "forces.csv"));
+  fs::remove_all(d);
+}
+
+// Exit 2 and a message naming the key: a hull that cannot float at any draft, a centre of
+// gravity outside the hull, a negative power, a motion that is not one of the two.
+TEST(FreeHullRun, BadBodyIsRefusedNamingTheKey) {
+  const fs::path d = test::temp_dir("free-bad");
+  const struct {
+    const char* set;
+    const char* key;
+    const char* says;
+  } cases[] = {{"ship.mass=1e9", "ship.mass", "cannot float"},
+               {"ship.cg_z=5", "ship.cg_z", "outside the hull"},
+               {"ship.power=-1", "ship.power", "not physical"},
+               {"ship.motion=flying", "ship.motion", "expected kinematic or free"},
+               {"ship.turn_radius=300", "ship.turn_radius", "straight course"}};
+  for (const auto& c : cases) {
+    const std::string motion = std::string(c.key) == "ship.motion" ? "" : " --set ship.motion=free";
+    EXPECT_EQ(test::icedem(
+                  "run " + kScene + motion + " --set " + c.set + " --out " + (d / "run").string(),
+                  (d / "log").string()),
+              2)
+        << c.set;
+    const std::string log = test::slurp(d / "log");
+    EXPECT_NE(log.find(c.key), std::string::npos) << log;
+    EXPECT_NE(log.find(c.says), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(d / "run" / "summary.json")) << c.set;
+  }
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace icedem
