@@ -186,6 +186,7 @@ struct BodyRun {
   HullBody b;
   HullBodyState s;
   TriMesh mesh = box_hull();
+  std::vector<Vec3> scratch;
   BodyRun(Params p) {
     p.ship.motion = "free";
     b = make_hull_body(mesh, p);
@@ -193,11 +194,11 @@ struct BodyRun {
   }
   template <class Sample>
   void run(double seconds, double dt, const Vec3& ice_moment, Sample sample) {
-    evaluate_forces(b, mesh, {}, ice_moment, s);
+    evaluate_forces(b, mesh, {}, ice_moment, s, scratch);
     for (double t = 0; t < seconds; t += dt) {
       kick(b, s, 0.5 * dt);
       drift(b, s, dt);
-      evaluate_forces(b, mesh, {}, ice_moment, s);
+      evaluate_forces(b, mesh, {}, ice_moment, s, scratch);
       kick(b, s, 0.5 * dt);
       sample(t + dt, s);
     }
@@ -315,6 +316,65 @@ TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
   EXPECT_NEAR(m.roll, 0, 1e-9);
   EXPECT_NEAR(m.yaw, 0, 1e-9);
   EXPECT_NEAR(fre.stem_travel(fre.time()), kin.stem_travel(kin.time()), 1e-5);
+}
+
+// The box, free at 1 m/s under the thrust that holds 1 m/s in open water, pushes a floating
+// bonded plate (4 m x 12 m x 0.4 m, one layer of 0.4 m spheres, bonds too strong to break, no
+// boundary) ahead of it. The spheres feel no water drag here, so the only horizontal forces from
+// outside the hull-plate pair are the hull's thrust and open-water resistance: the x momentum (m +
+// a11) v_hull + sum m_i v_i changes by their impulse alone. Contact forces are equal and opposite
+// within one step, so the balance closes to rounding; the tolerance, 1e-4 of the hull's momentum,
+// is 0.6 % of what the plate gains. The box's front is vertical and G is on the water line, so the
+// push at the water line does not pitch it (and so does not mix surge with heave's other added
+// mass): asserted too.
+TEST(FreeHull, HullPushingAFloatingPlateConservesMomentumWithItsThrustAndResistance) {
+  const TriMesh mesh = box_hull();
+  Params p;
+  p.ship.motion = "free";
+  p.ship.draft = 3.0;
+  p.ship.speed = 1.0;
+  p.ship.start_gap = 0.05;
+  p.ice.length = 4;
+  p.ice.width = 12;
+  p.ice.thickness = 0.4;
+  p.ice.particle_diameter = 0.4;  // one layer: 300 spheres
+  p.bond.strength = p.bond.shear_strength = 1e9;
+  p.boundary.enabled = false;
+  p.water.drag_coefficient = 0;
+  p.water.rotational_drag = 0;
+  p.run.duration = 1.0;
+  Simulation sim(p, &mesh);
+  const HullBody& b = *sim.hull_body();
+  const double M = b.mass + b.added_mass.x;
+  auto momentum = [&]() {
+    double sum = M * sim.hull_body_state()->velocity.x;
+    const Particles& P = sim.particles();
+    for (int i = 0; i < P.size(); ++i) sum += P.mass[i] * P.vel[i].x;
+    return sum;
+  };
+  auto net = [&]() { return sim.hull_body_state()->thrust - sim.hull_body_state()->open_water; };
+  const double p0 = momentum();
+  double impulse = 0, f_prev = net(), plate0 = p0 - M * 1.0, max_pitch = 0, max_heave_speed = 0;
+  while (sim.time() < p.run.duration) {
+    sim.step();
+    const double f = net();
+    impulse += 0.5 * (f_prev + f) * sim.dt();  // the two half kicks of the step
+    f_prev = f;
+    max_pitch = std::max(max_pitch, std::abs(sim.ship_motion().pitch));
+    max_heave_speed = std::max(max_heave_speed, std::abs(sim.hull_body_state()->velocity.z));
+  }
+  const double plate = momentum() - M * sim.hull_body_state()->velocity.x - plate0;
+  EXPECT_EQ(sim.bonds_broken(), 0);
+  // The plate was pushed: it gained at least half of its share of a perfectly inelastic push,
+  // m_plate v0 M / (M + m_plate) (it is still being pushed at the end).
+  double m_plate = 0;
+  for (int i = 0; i < sim.particles().size(); ++i) m_plate += sim.particles().mass[i];
+  EXPECT_GT(plate, 0.5 * m_plate * 1.0 * M / (M + m_plate));
+  EXPECT_NEAR(momentum() - p0, impulse, 1e-4 * M * 1.0);
+  // Below 1e-3 rad the surge-heave mixing, theta (a33 - a11) |v_z|, stays under a tenth of the
+  // tolerance for heave speeds under 5e-3 m/s (asserted too: the push barely heaves it).
+  EXPECT_LT(max_pitch, 1e-3);
+  EXPECT_LT(max_heave_speed, 5e-3);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// `icedem run` with a free hull (issue 16): any scene runs free with one --set; forces.csv and
-// summary.json carry the motions; a resumed free run is bit-identical; bad input is refused
-// naming the key.
+// `icedem run` with a free hull (issue 16): any scene runs free with one --set; forces.csv,
+// summary.json and the report carry the motions; a resumed free run is bit-identical; bad
+// input is refused naming the key.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +41,15 @@ TEST(FreeHullRun, AnySceneRunsFreeWithOneSetAndTheIceSlowsAndLiftsTheShip) {
   EXPECT_EQ(j["ship_motion"], "free");
   EXPECT_NEAR(j["ship_body"]["equilibrium_draft_m"].get<double>(), 0.9, 1e-6);
   EXPECT_EQ(j["ship_body"]["thrust_mode"], "constant");
+  // The report draws the motion of a free hull (or says why it cannot draw).
+  ASSERT_EQ(test::icedem("report " + (d / "run").string() + " --snapshots 0.4 --snapshot-size " +
+                             "320x180 --threads 1",
+                         (d / "report.log").string()),
+            0)
+      << test::slurp(d / "report.log");
+  const std::string html = test::slurp(d / "run" / "report.html");
+  EXPECT_NE(html.find("The ship's motion (a free hull)"), std::string::npos);
+  EXPECT_NE(html.find("heave, pitch and roll against time"), std::string::npos);
   fs::remove_all(d);
 }
 

@@ -248,6 +248,41 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
     if (!s.present) pg.body << "<p>No summary.json: the stages are not marked.</p>\n";
   }
 
+  // A free hull's motion (issue 16): its speed, and its heave, pitch and roll, against time.
+  if (s.present && j.value("ship_motion", json(nullptr)) == "free" && !forces.rows.empty()) {
+    pg.body << "<h2>The ship's motion (a free hull)</h2>\n";
+    const int ct = forces.col("t");
+    auto series = [&](const char* col, double scale, const std::string& name, uint32_t color) {
+      Curve c;
+      c.name = name;
+      c.color = color;
+      const int k = forces.col(col);
+      for (const auto& r : forces.rows) {
+        if (ct < 0 || k < 0 || r.size() <= size_t(std::max(ct, k))) continue;
+        c.x.push_back(as_number(r[size_t(ct)]));
+        c.y.push_back(as_number(r[size_t(k)]) * scale);
+      }
+      return c;
+    };
+    Chart sp;
+    sp.title = "Ship speed (surge of the centre of gravity)";
+    sp.x_label = "t (s)";
+    sp.y_label = "speed (m/s)";
+    sp.y_include_zero = true;
+    sp.curves.push_back(series("ship_speed", 1.0, "speed", rgb(31, 119, 180)));
+    chart_section(pg, sp, dir / "report-speed.png", "ship speed against time", 1200, 420);
+    Chart mo;
+    mo.title = "Heave (rise of the ship's origin) and attitude";
+    mo.x_label = "t (s)";
+    mo.y_label = "heave (cm), pitch and roll (0.1 deg)";
+    mo.curves.push_back(series("heave", 100.0, "heave (cm)", rgb(44, 160, 44)));
+    mo.curves.push_back(
+        series("pitch", 1800.0 / kPi, "pitch (0.1 deg, + bow down)", rgb(214, 39, 40)));
+    mo.curves.push_back(series("roll", 1800.0 / kPi, "roll (0.1 deg)", rgb(148, 103, 189)));
+    chart_section(pg, mo, dir / "report-motion.png", "heave, pitch and roll against time", 1200,
+                  420);
+  }
+
   // Resistance by component (issue 14 item 2): the steady-stage means, each table summing to
   // the mean resistance, with each part's share of it.
   pg.body << "<h2>Resistance by component</h2>\n";

@@ -114,6 +114,28 @@ render::PlotSpec broken_plot(const gui::History& h) {
   return s;
 }
 
+// A free hull's speed, heave and pitch, live (issue 16).
+render::PlotSpec motion_plot(const gui::History& h) {
+  render::PlotSpec s;
+  s.title = "free hull";
+  s.x_label = "t (s)";
+  s.dark = true;
+  s.y_include_zero = true;
+  const char* names[3] = {"speed (m/s)", "heave (m)", "pitch (deg, + bow down)"};
+  const std::vector<double>* ys[3] = {&h.speed, &h.heave, &h.pitch};
+  const ImU32 colors[3] = {IM_COL32(90, 170, 255, 255), IM_COL32(120, 220, 120, 255),
+                           IM_COL32(255, 120, 90, 255)};
+  for (int k = 0; k < 3; ++k) {
+    render::PlotSeries se;
+    se.name = names[k];
+    se.x = h.t;
+    se.y = *ys[k];
+    se.color = colors[k];
+    s.series.push_back(std::move(se));
+  }
+  return s;
+}
+
 bool parse_size(const std::string& s, int* w, int* h) {
   return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 16384 &&
          *h <= 16384;
@@ -584,9 +606,15 @@ int main(int argc, char** argv) {
       const ImVec2 p0 = ImGui::GetCursorScreenPos(), av = ImGui::GetContentRegionAvail();
       if (av.x > 100 && av.y > 60) {
         ImDrawList* dl = ImGui::GetWindowDrawList();
-        draw_plot(dl, p0.x, p0.y, p0.x + av.x * 0.66f, p0.y + av.y,
+        // A free hull's motion takes a third panel.
+        const float f = hist.free_hull ? 0.45f : 0.66f, b = hist.free_hull ? 0.70f : 1.0f;
+        draw_plot(dl, p0.x, p0.y, p0.x + av.x * f, p0.y + av.y,
                   force_plot(hist, show_force, mean_window));
-        draw_plot(dl, p0.x + av.x * 0.67f, p0.y, p0.x + av.x, p0.y + av.y, broken_plot(hist));
+        draw_plot(dl, p0.x + av.x * (f + 0.01f), p0.y, p0.x + av.x * b, p0.y + av.y,
+                  broken_plot(hist));
+        if (hist.free_hull)
+          draw_plot(dl, p0.x + av.x * (b + 0.01f), p0.y, p0.x + av.x, p0.y + av.y,
+                    motion_plot(hist));
       }
       ImGui::Dummy(av);
       ImGui::End();

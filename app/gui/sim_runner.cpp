@@ -109,6 +109,10 @@ void SimRunner::copy_history(History* h) {
   tail(&h->fy, history_.fy);
   tail(&h->fz, history_.fz);
   tail(&h->broken, history_.broken);
+  tail(&h->speed, history_.speed);
+  tail(&h->heave, history_.heave);
+  tail(&h->pitch, history_.pitch);
+  h->free_hull = history_.free_hull;
 }
 
 // Copies the state for the window; at most ~30 copies per wall second unless forced.
@@ -149,6 +153,11 @@ void SimRunner::record_bin() {
     history_.fy.push_back(acc_y_ * inv);
     history_.fz.push_back(acc_z_ * inv);
     history_.broken.push_back(sim.bonds_broken());
+    const ShipMotion m = sim.ship_motion();
+    history_.speed.push_back(m.speed);
+    history_.heave.push_back(m.heave);
+    history_.pitch.push_back(m.pitch * 180 / kPi);
+    history_.free_hull = sim.free_hull();
   }
   acc_r_ = acc_x_ = acc_y_ = acc_z_ = 0, acc_n_ = 0;
   bin_end_ += sim.params().run.output_interval;

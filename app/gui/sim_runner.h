@@ -21,6 +21,9 @@ namespace icedem::gui {
 // Means over bins of run.output_interval, ship frame (N).
 struct History {
   std::vector<double> t, resistance, fx, fy, fz, broken;
+  // A free hull's motion at each bin's end (issue 16): speed (m/s), heave (m), pitch (deg).
+  std::vector<double> speed, heave, pitch;
+  bool free_hull = false;
   int generation = -1;  // changes when the simulation is rebuilt
 };
 

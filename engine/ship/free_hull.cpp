@@ -142,9 +142,9 @@ Vec3 omega_world(const HullBodyState& s) {
 }
 
 void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_force,
-                     const Vec3& ice_moment_origin, HullBodyState& s) {
+                     const Vec3& ice_moment_origin, HullBodyState& s, std::vector<Vec3>& scratch) {
   const Vec3 origin = origin_of(b, s);
-  const Submerged sub = submerged(mesh, s.rot, origin, b.level);
+  const Submerged sub = submerged(mesh, s.rot, origin, b.level, scratch);
   const Vec3 buoyancy{0, 0, b.rho_g * sub.volume};
   const Vec3 v_body = transpose_times(s.rot, s.velocity);
   s.thrust = thrust_at(b.thrust, v_body.x);

@@ -19,6 +19,7 @@
 // more steps per period, so its explicit integration is stable with a wide margin.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/mat3.h"
 #include "core/params.h"
@@ -78,8 +79,9 @@ Vec3 omega_world(const HullBodyState& s);
 
 // Sets s.force and s.moment from the ice's force (world, N) and moment about the ship
 // origin (world, N m) on the hull, and from everything else the header lists.
+// `scratch` is the hydrostatics' workspace (ship/hydrostatics.h), kept by the caller.
 void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_force,
-                     const Vec3& ice_moment_origin, HullBodyState& s);
+                     const Vec3& ice_moment_origin, HullBodyState& s, std::vector<Vec3>& scratch);
 
 void kick(const HullBody& b, HullBodyState& s, double h);    // velocities by h s of force
 void drift(const HullBody& b, HullBodyState& s, double dt);  // pose by dt s of velocity

@@ -32,14 +32,22 @@ struct Sums {
 }  // namespace
 
 Submerged submerged(const TriMesh& mesh, const Mat3& rot, const Vec3& origin, double level) {
+  std::vector<Vec3> scratch;
+  return submerged(mesh, rot, origin, level, scratch);
+}
+
+Submerged submerged(const TriMesh& mesh, const Mat3& rot, const Vec3& origin, double level,
+                    std::vector<Vec3>& world) {
   const Vec3 p0{origin.x, origin.y, level};
+  if (world.size() != mesh.vertices.size()) world.resize(mesh.vertices.size());
+  for (size_t k = 0; k < world.size(); ++k) world[k] = origin + rot * mesh.vertices[k] - p0;
   Sums s;
   for (const auto& t : mesh.tris) {
     Vec3 v[3];
     double d[3];
     int below = 0;
     for (int k = 0; k < 3; ++k) {
-      v[k] = origin + rot * mesh.vertices[t[k]] - p0;
+      v[k] = world[t[k]];
       d[k] = v[k].z;  // height above the plane
       below += d[k] < 0;
     }

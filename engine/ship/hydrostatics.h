@@ -9,6 +9,8 @@
 // divergence the flux through the closed surface vanishes, so the cap's integral of f
 // (F = f e_z, f independent of z) is minus the clipped triangles' integral of f n_z.
 #pragma once
+#include <vector>
+
 #include "core/mat3.h"
 #include "core/vec3.h"
 #include "geometry/mesh.h"
@@ -27,7 +29,11 @@ struct Submerged {
 };
 
 // The hull `mesh` (ship frame) placed by `rot` (ship to world) and `origin` (world position
-// of the ship frame's origin), cut by the plane z = level.
+// of the ship frame's origin), cut by the plane z = level. `scratch` holds the vertices in
+// the world frame (each placed once, not once per triangle); it is resized only when its size
+// differs from the mesh's vertex count, so a caller that keeps it allocates once.
+Submerged submerged(const TriMesh& mesh, const Mat3& rot, const Vec3& origin, double level,
+                    std::vector<Vec3>& scratch);
 Submerged submerged(const TriMesh& mesh, const Mat3& rot, const Vec3& origin, double level);
 
 // The upright draft at which the hull displaces `volume` m^3: the ship-frame z (m) of the

@@ -97,6 +97,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
       m.free_hull = true;
       m.body = make_hull_body(*hull_mesh, m.p);
       m.hb = initial_state(m.body, m.origin0, m.p.ship.speed);
+      m.hull_scratch.resize(hull_mesh->vertices.size());
     }
     // A ship that starts inside the ice has cut its channel already: spheres inside the
     // hull or touching it at t = 0 are removed, with their bonds.
@@ -342,7 +343,7 @@ void Simulation::Impl::compute_forces() {
       tri_peak[k] = std::max(tri_peak[k], pr);
     }
     ++tri_steps;
-    if (free_hull) evaluate_forces(body, hull.mesh, fw, moment, hb);
+    if (free_hull) evaluate_forces(body, hull.mesh, fw, moment, hb, hull_scratch);
   }
   dissipated += diss;
 }

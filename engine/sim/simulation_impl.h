@@ -40,7 +40,8 @@ struct Simulation::Impl {
   bool free_hull = false;  // ship.motion = "free": the hull is a body (ship/free_hull.h)
   HullBody body;
   HullBodyState hb;
-  int removed_at_start = 0;  // spheres removed because the hull started on them
+  std::vector<Vec3> hull_scratch;  // the free hull's vertices in the world, each step
+  int removed_at_start = 0;        // spheres removed because the hull started on them
 
   double t = 0, dt = 0;
   long long steps = 0;
