@@ -11,6 +11,7 @@
 #include "geometry/mesh.h"
 #include "mesh_helpers.h"
 #include "run_helpers.h"
+#include "scene/scene.h"
 #include "ship/free_hull.h"
 #include "ship/hydrostatics.h"
 #include "ship/propulsion.h"
@@ -148,7 +149,9 @@ TEST(FreeHull, UndampedHeavePeriodIsTheMassOverTheWaterPlanesSpringAtTwoSteps) {
 
 // Damped heave with zeta = 0.2: the period is T0 / sqrt(1 - zeta^2) and each period the
 // swing shrinks by exp(-2 pi zeta / sqrt(1 - zeta^2)) = 0.277; a hull of 0.8 of the mass the
-// draft displaces settles where its displacement is its mass: the draft 2.4 m, within 1 %.
+// draft displaces settles where its displacement is its mass: the draft 2.4 m (the issue asks
+// for 1 %; after 8 periods the 0.6 m swing has shrunk to 0.277^8 of itself, 2e-5 m, so the
+// tolerance is 1e-4 of the draft).
 TEST(FreeHull, ReleasedHullSettlesToTheDraftWhereItsDisplacementIsItsMass) {
   FreeBox fb(2e-3);
   fb.p.ship.draft = 3.0;
@@ -165,7 +168,7 @@ TEST(FreeHull, ReleasedHullSettlesToTheDraftWhereItsDisplacementIsItsMass) {
   }
   // The origin rises 0.6 m to its new equilibrium.
   const double draft_end = 3.0 - z.back();
-  EXPECT_NEAR(draft_end, 2.4, 0.01 * 2.4);
+  EXPECT_NEAR(draft_end, 2.4, 1e-4 * 2.4);
   const std::vector<double> up = up_crossings(t, z, 0.6);
   ASSERT_GE(up.size(), 3u);
   EXPECT_NEAR(up[2] - up[1], period, 2e-3 * period);
@@ -260,9 +263,32 @@ TEST(FreeHull, BoxHeeledByAKnownMomentTakesTheAngleItsMetacentricHeightGives) {
   }
 }
 
-// Constant thrust in open water: from rest the box speeds up to where T = R_ow(v). The
-// approach is exponential-like with time constant (m + a11) v* / (2 T) (R_ow ~ v^2), about
-// 270 s here; after 12 of them the gap is below 1e-5.
+// A centre of gravity so high that the box capsizes (GM_T = KB + BM - KG = 1.5 + 1.78 - 5 < 0 at
+// the 3 m draft) is refused naming ship.cg_z, as is a box heavier than its whole volume of water.
+TEST(FreeHull, UnstableOrSinkingBodyIsRefusedNamingTheKey) {
+  const TriMesh mesh = box_hull();
+  Params p = box_params(5.0);
+  try {
+    make_hull_body(mesh, p);
+    ADD_FAILURE() << "a capsizing hull was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key, "ship.cg_z");
+    EXPECT_NE(std::string(e.what()).find("capsizes"), std::string::npos) << e.what();
+  }
+  p = box_params(3.0);
+  p.ship.mass = 1.01 * kRho * kL * kB * kD;
+  try {
+    make_hull_body(mesh, p);
+    ADD_FAILURE() << "a sinking hull was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key, "ship.mass");
+  }
+}
+
+// Constant thrust in open water: from rest the box speeds up to where T = R_ow(v). With R_ow
+// ~ v^2 the speed is v* tanh(t / tau'), tau' = (m + a11) v* / T, so after 12 of the test's tau
+// = tau' / 2 the gap is 2 exp(-12) = 1.2e-5 of v* (C_F's slow fall with Re changes that little);
+// tolerance 1e-4.
 TEST(FreeHull, ConstantThrustInOpenWaterReachesTheSpeedWhereThrustIsTheResistance) {
   Params p = box_params(3.0);
   p.ship.thrust = 2000;
@@ -276,7 +302,7 @@ TEST(FreeHull, ConstantThrustInOpenWaterReachesTheSpeedWhereThrustIsTheResistanc
   r.run(12 * tau, 0.05, {}, [&](double, const HullBodyState& s) {
     u = transpose_times(s.rot, s.velocity).x, y = s.position.y;
   });
-  EXPECT_NEAR(u, v_star, 1e-3 * v_star);
+  EXPECT_NEAR(u, v_star, 1e-4 * v_star);
   EXPECT_NEAR(y, 0, 1e-9);  // the thrust is along the centre line: no sway
 }
 
@@ -315,7 +341,7 @@ TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
   EXPECT_NEAR(m.pitch, 0, 1e-7);
   EXPECT_NEAR(m.roll, 0, 1e-9);
   EXPECT_NEAR(m.yaw, 0, 1e-9);
-  EXPECT_NEAR(fre.stem_travel(fre.time()), kin.stem_travel(kin.time()), 1e-5);
+  EXPECT_NEAR(fre.stem_travel_now(), kin.stem_travel_now(), 1e-5);
 }
 
 // The box, free at 1 m/s under the thrust that holds 1 m/s in open water, pushes a floating

@@ -64,6 +64,18 @@ TEST(FreeHullRun, StoppedAndResumedFreeRunIsBitIdentical) {
   fs::remove_all(d);
 }
 
+// The free hull is summed in particle order and its hydrostatics run serially, so one and two
+// threads give the same bits, as the kinematic runs do (RunDeterminism).
+TEST(FreeHullRun, OneAndTwoThreadsGiveIdenticalResults) {
+  const fs::path d = test::temp_dir("free-threads");
+  const std::string free = " --set ship.motion=free --set run.duration=0.4";
+  ASSERT_EQ(test::icedem("run " + kScene + free + " --threads 1 --out " + (d / "one").string()), 0);
+  ASSERT_EQ(test::icedem("run " + kScene + free + " --threads 2 --out " + (d / "two").string()), 0);
+  EXPECT_EQ(test::slurp(d / "one" / "forces.csv"), test::slurp(d / "two" / "forces.csv"));
+  EXPECT_EQ(test::slurp(d / "one" / "breaks.csv"), test::slurp(d / "two" / "breaks.csv"));
+  fs::remove_all(d);
+}
+
 // Exit 2 and a message naming the key: a hull that cannot float at any draft, a centre of
 // gravity outside the hull, a negative power, a motion that is not one of the two.
 TEST(FreeHullRun, BadBodyIsRefusedNamingTheKey) {

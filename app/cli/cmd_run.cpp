@@ -318,7 +318,7 @@ int cmd_run(int argc, char** argv) {
           row.resistance_by_region[k] = drv.acc.resistance_by_region[k] * inv;
         for (int k = 0; k < analysis::kIceStates; ++k)
           row.resistance_by_state[k] = drv.acc.resistance_by_state[k] * inv;
-        row.stem_travel = sim.stem_travel(sim.time());
+        row.stem_travel = sim.stem_travel_now();
         row.motion = sim.ship_motion();
         row.bonds_broken = sim.bonds_broken();
         row.bonds_intact = sim.bonds_total() - row.bonds_broken;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "model/hull_contact.h"
 #include "scene/scene.h"
 #include "ship/hydrostatics.h"
 
@@ -15,23 +16,6 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
-}
-
-// Parity of the crossings of the upward vertical ray from q with the mesh's triangles.
-bool inside_mesh(const TriMesh& mesh, const Vec3& q) {
-  int crossings = 0;
-  for (const auto& t : mesh.tris) {
-    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const double d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
-    if (d == 0) continue;
-    const double l1 = ((b.y - c.y) * (q.x - c.x) + (c.x - b.x) * (q.y - c.y)) / d;
-    const double l2 = ((c.y - a.y) * (q.x - c.x) + (a.x - c.x) * (q.y - c.y)) / d;
-    const double l3 = 1 - l1 - l2;
-    // Half-open in each barycentric coordinate, so a ray through a shared edge counts once.
-    if (l1 < 0 || l2 < 0 || l3 <= 0) continue;
-    if (l1 * a.z + l2 * b.z + l3 * c.z > q.z) ++crossings;
-  }
-  return crossings % 2 == 1;
 }
 
 double wrap_angle(double a) {  // to (-pi, pi]
@@ -65,7 +49,8 @@ HullBody make_hull_body(const TriMesh& mesh, const Params& p) {
   }
   const Submerged eq = submerged(mesh, upright, keel, b.equilibrium_draft);
   b.cg = {eq.centre.x + sp.cg_ahead_of_cb, 0, sp.cg_z > 0 ? sp.cg_z : b.equilibrium_draft};
-  if (!inside_mesh(mesh, b.cg))
+  // The hull contact's inside test (model/hull_contact.h), in the ship frame (pose at rest).
+  if (!inside_hull(make_hull_geometry(mesh, 1.0), ShipPose{}, b.cg))
     throw SceneError("keys 'ship.cg_ahead_of_cb' = " + num(sp.cg_ahead_of_cb) +
                          " m and 'ship.cg_z' = " + num(sp.cg_z) + " m: the centre of gravity (" +
                          num(b.cg.x) + ", 0, " + num(b.cg.z) +

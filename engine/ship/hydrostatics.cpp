@@ -82,11 +82,8 @@ Submerged submerged(const TriMesh& mesh, const Mat3& rot, const Vec3& origin, do
   if (out.area > 0) {
     const double sx = -s.az_x / 6, sy = -s.az_y / 6;  // int x dA, int y dA (relative to p0)
     const double xc = sx / out.area, yc = sy / out.area;
-    out.area_centre = p0 + Vec3{xc, yc, 0};
     out.inertia_yy = -s.az_xx / 12 - out.area * xc * xc;
     out.inertia_xx = -s.az_yy / 12 - out.area * yc * yc;
-  } else {
-    out.area_centre = p0;
   }
   return out;
 }
@@ -96,7 +93,7 @@ double draft_for_volume(const TriMesh& mesh, double volume) {
   for (const Vec3& q : mesh.vertices) zlo = std::min(zlo, q.z), zhi = std::max(zhi, q.z);
   const Mat3 upright;
   const Vec3 origin{};
-  const double whole = submerged(mesh, upright, origin, zhi + 1).volume;
+  const double whole = signed_volume(mesh);
   if (!(volume > 0) || whole < volume)
     throw MeshError("the hull cannot float: it displaces " + std::to_string(whole) +
                     " m^3 when wholly submerged, and " + std::to_string(volume) +

@@ -22,7 +22,6 @@ struct Submerged {
   Vec3 centre;        // m, world: the centre of buoyancy (the origin when volume is 0)
   // The water-plane section (the cap), world x, y:
   double area = 0;         // m^2
-  Vec3 area_centre;        // m, its centroid (z = the plane's level)
   double inertia_xx = 0;   // m^4, int (y - y_c)^2 dA: about the axis along x through the centroid
   double inertia_yy = 0;   // m^4, int (x - x_c)^2 dA: about the axis along y through the centroid
   double wetted_area = 0;  // m^2, hull surface below the plane

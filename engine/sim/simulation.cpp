@@ -460,13 +460,14 @@ double Simulation::ship_heading(double t) const {
   return impl_->pose(t).heading;
 }
 double Simulation::stem_travel(double t) const {
+  return impl_->p.ship.speed * t - impl_->p.ship.start_gap;
+}
+double Simulation::stem_travel_now() const {
   const Impl& m = *impl_;
-  if (m.free_hull && t == m.t) {
-    // Measured: the waterline stem's advance along the initial heading (+x) past the ice edge.
-    const ShipPose sp = m.pose(m.t);
-    return sp.position.x + (sp.rot * Vec3{m.stem_x, 0, m.p.ship.draft}).x - m.p.ice.start_x;
-  }
-  return m.p.ship.speed * t - m.p.ship.start_gap;
+  if (!m.free_hull) return stem_travel(m.t);
+  // The waterline stem's advance along the initial heading (+x) past the ice edge.
+  const ShipPose sp = m.pose(m.t);
+  return sp.position.x + (sp.rot * Vec3{m.stem_x, 0, m.p.ship.draft}).x - m.p.ice.start_x;
 }
 ShipMotion Simulation::ship_motion() const {
   const Impl& m = *impl_;

@@ -103,12 +103,13 @@ class Simulation {
   const HullBody* hull_body() const;
   const HullBodyState* hull_body_state() const;
 
-  // Ship kinematics at time t. A free hull is where it is now, whatever t; its stem_travel is
-  // measured at t = time() and estimated at ship.speed for other times (the stage planner's
-  // first guess, which the recorder replaces by the measured record).
+  // Ship kinematics at time t. A free hull is where it is now, whatever t, and its
+  // stem_travel(t) is the prescribed-speed estimate (the stage planner's first guess, which the
+  // recorder replaces by the measured record); stem_travel_now() is what the ship made.
   Vec3 ship_position(double t) const;   // origin (keel, midships), world (m)
   double ship_heading(double t) const;  // rad
   double stem_travel(double t) const;   // m the waterline stem has moved past the ice edge
+  double stem_travel_now() const;       // m, at time(): measured for a free hull
 
   // Geometry the stage detector needs.
   double bow_length() const;        // m, stem to full beam along the waterline
