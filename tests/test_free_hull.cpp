@@ -75,12 +75,39 @@ TEST(Propulsion, OpenWaterResistanceIsTheIttc1957LineWithItsFormFactor) {
   EXPECT_NEAR(open_water_resistance(ow, -5.0), -open_water_resistance(ow, 5.0), 1e-9);
   EXPECT_EQ(open_water_resistance(ow, 0.0), 0.0);
   // Thrust from power is eta P / v above the speed where that equals the bollard pull.
-  const Thrust t{Thrust::Mode::kPower, 0, 1e6, 0.5, 2e5};
-  EXPECT_DOUBLE_EQ(thrust_at(t, 0.0), 2e5);
-  EXPECT_DOUBLE_EQ(thrust_at(t, 1.0), 2e5);  // 5e5 / 1 > cap
-  EXPECT_DOUBLE_EQ(thrust_at(t, 5.0), 1e5);
+  Thrust t;
+  t.mode = Thrust::Mode::kPower, t.power = 1e6, t.efficiency = 0.5, t.bollard_pull = 2e5;
+  EXPECT_DOUBLE_EQ(thrust_at(t, 0.0, 0.0), 2e5);
+  EXPECT_DOUBLE_EQ(thrust_at(t, 1.0, 0.0), 2e5);  // 5e5 / 1 > cap
+  EXPECT_DOUBLE_EQ(thrust_at(t, 5.0, 0.0), 1e5);
   // The FSICR bollard pull: 0.78 (P D)^(2/3) kN = 0.78 (13200 x 5)^(2/3) = 0.78 x 1633.2 kN.
   EXPECT_NEAR(bollard_pull_estimate(13.2e6, 5.0), 0.78 * 1633.2e3, 1e2);
+}
+
+// A thrust table is interpolated linearly and held at its ends; a schedule holds each thrust
+// from its time to the next, with none before the first; malformed text is refused saying
+// which entry.
+TEST(Propulsion, ThrustTableInterpolatesAndScheduleHoldsEachEntry) {
+  Thrust table;
+  table.mode = Thrust::Mode::kTable;
+  ASSERT_EQ(parse_pairs("0:1000, 2:600 ,4:200", &table.x, &table.y), "");
+  EXPECT_DOUBLE_EQ(thrust_at(table, -1.0, 0), 1000);
+  EXPECT_DOUBLE_EQ(thrust_at(table, 1.0, 0), 800);
+  EXPECT_DOUBLE_EQ(thrust_at(table, 3.5, 0), 300);
+  EXPECT_DOUBLE_EQ(thrust_at(table, 9.0, 0), 200);
+  Thrust plan;
+  plan.mode = Thrust::Mode::kSchedule;
+  ASSERT_EQ(parse_pairs("1:5e3, 3:-2e3, 6:8e3", &plan.x, &plan.y), "");
+  EXPECT_DOUBLE_EQ(thrust_at(plan, 0, 0.5), 0);
+  EXPECT_DOUBLE_EQ(thrust_at(plan, 0, 1.0), 5e3);
+  EXPECT_DOUBLE_EQ(thrust_at(plan, 0, 2.99), 5e3);
+  EXPECT_DOUBLE_EQ(thrust_at(plan, 0, 3.0), -2e3);
+  EXPECT_DOUBLE_EQ(thrust_at(plan, 0, 100), 8e3);
+  std::vector<double> x, y;
+  EXPECT_NE(parse_pairs("0:1, 0:2", &x, &y).find("entry 2"), std::string::npos);
+  EXPECT_NE(parse_pairs("0:1, 2", &x, &y).find("expected two numbers"), std::string::npos);
+  EXPECT_NE(parse_pairs("0:1x", &x, &y).find("entry 1"), std::string::npos);
+  EXPECT_NE(parse_pairs("", &x, &y).find("no entries"), std::string::npos);
 }
 
 // A free box in calm water with one fixed sphere far away (the engine needs a particle).
@@ -197,11 +224,11 @@ struct BodyRun {
   }
   template <class Sample>
   void run(double seconds, double dt, const Vec3& ice_moment, Sample sample) {
-    evaluate_forces(b, mesh, {}, ice_moment, s, scratch);
+    evaluate_forces(b, mesh, {}, ice_moment, 0.0, s, scratch);
     for (double t = 0; t < seconds; t += dt) {
       kick(b, s, 0.5 * dt);
       drift(b, s, dt);
-      evaluate_forces(b, mesh, {}, ice_moment, s, scratch);
+      evaluate_forces(b, mesh, {}, ice_moment, t + dt, s, scratch);
       kick(b, s, 0.5 * dt);
       sample(t + dt, s);
     }

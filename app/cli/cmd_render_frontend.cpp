@@ -184,8 +184,9 @@ int cmd_render(int argc, char** argv) {
   plot.series.resize(1);
   plot.series[0].name = vertical ? "fz" : "resistance";
   plot.series[0].running_mean = std::max(0.5, 10 * bin);
-  if (setup->params.ship.enabled && setup->params.ship.speed > 0) {
-    // Stage times (seed Fig. 6) as vertical markers; a hull that does not sail has none.
+  if (setup->params.ship.enabled && setup->params.ship.speed > 0 && !sim.free_hull()) {
+    // Stage times (seed Fig. 6) as vertical markers; a hull that does not sail has none, and
+    // a free hull's stages are known only from the travel it makes (none are drawn ahead).
     try {
       const analysis::RunStages st = plan_stages(sim);
       if (st.contact) plot.markers.push_back({st.contact_time_s, "stem in ice", 0});

@@ -100,9 +100,11 @@ struct ShipParams {
   double power = 0;              // W delivered; thrust eta P / v capped at the bollard pull
   double propulsive_efficiency = 0.5;  // eta_D
   double bollard_pull = 0;             // N; 0 = from power and propeller_diameter
-  double propeller_diameter = 5.0;     // m, for the bollard-pull estimate
-  double form_factor = 0.2;            // k of the open-water resistance (ship/propulsion.h)
-  double heading_period = 30.0;        // s, natural period of the autopilot holding the heading
+  std::string thrust_table;         // "v:T, v:T, ...": thrust (N) against speed (m/s), interpolated
+  std::string thrust_schedule;      // "t:T, t:T, ...": thrust (N) from time t (s) to the next
+  double propeller_diameter = 5.0;  // m, for the bollard-pull estimate
+  double form_factor = 0.2;         // k of the open-water resistance (ship/propulsion.h)
+  double heading_period = 30.0;     // s, natural period of the autopilot holding the heading
 };
 
 struct RunParams {

@@ -320,7 +320,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
         {"inertia_kg_m2", {b->inertia.x, b->inertia.y, b->inertia.z}},
         {"added_mass_kg", {b->added_mass.x, b->added_mass.y, b->added_mass.z}},
         {"added_inertia_kg_m2", {b->added_inertia.x, b->added_inertia.y, b->added_inertia.z}},
-        {"thrust_mode", b->thrust.mode == Thrust::Mode::kPower ? "power" : "constant"},
+        {"thrust_mode", thrust_mode_name(b->thrust.mode)},
         {"bollard_pull_N",
          b->thrust.mode == Thrust::Mode::kPower ? json(b->thrust.bollard_pull) : json(nullptr)},
         {"thrust_at_end_N", hs.thrust},

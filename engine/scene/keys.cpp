@@ -11,6 +11,7 @@
 #include "scene/scene.h"
 
 #include "geometry/packing.h"
+#include "ship/propulsion.h"
 
 #include <toml++/toml.h>
 
@@ -193,6 +194,12 @@ const std::vector<Key>& keys() {
       NUM("ship.bollard_pull", ship.bollard_pull, "N", non_negative(),
           "free hull: thrust at rest; 0 = 0.78 (P D)^(2/3) kN (P in kW, D in m; Finnish-Swedish "
           "ice class rules, one open propeller)"),
+      STR("ship.thrust_table", ship.thrust_table,
+          "free hull: thrust against speed, \"v:T, v:T, ...\" (m/s : N), linear between the "
+          "entries and held beyond them; empty = not this mode"),
+      STR("ship.thrust_schedule", ship.thrust_schedule,
+          "free hull: a scripted thrust, \"t:T, t:T, ...\" (s : N, negative astern), each held "
+          "from its time to the next; none before the first; empty = not this mode"),
       NUM("ship.propeller_diameter", ship.propeller_diameter, "m", positive(),
           "free hull: D of the bollard-pull estimate"),
       NUM("ship.form_factor", ship.form_factor, "-", non_negative(),
@@ -470,6 +477,28 @@ void validate(const Params& p) {
                          "(its autopilot keeps the initial heading); turning under a rudder is "
                          "not built yet",
                      "ship.turn_radius");
+  // One propulsion at most: ship.thrust, ship.power, ship.thrust_table or ship.thrust_schedule.
+  {
+    const char* given[4];
+    int n = 0;
+    if (p.ship.thrust > 0) given[n++] = "ship.thrust";
+    if (p.ship.power > 0) given[n++] = "ship.power";
+    if (!p.ship.thrust_table.empty()) given[n++] = "ship.thrust_table";
+    if (!p.ship.thrust_schedule.empty()) given[n++] = "ship.thrust_schedule";
+    if (n > 1)
+      throw SceneError(std::string("keys '") + given[0] + "' and '" + given[1] +
+                           "' are both set: give one propulsion",
+                       given[1]);
+    for (const auto& [key, text] :
+         {std::pair<const char*, const std::string&>{"ship.thrust_table", p.ship.thrust_table},
+          {"ship.thrust_schedule", p.ship.thrust_schedule}}) {
+      if (text.empty()) continue;
+      std::vector<double> x, y;
+      const std::string why = parse_pairs(text, &x, &y);
+      if (!why.empty())
+        throw SceneError(std::string("key '") + key + "' = \"" + text + "\": " + why, key);
+    }
+  }
   if (p.ship.motion == "free" && p.ship.heave_speed != 0)
     throw SceneError("key 'ship.heave_speed' = " + format_number(p.ship.heave_speed) +
                          " with ship.motion = \"free\": a free hull heaves by its own forces",

@@ -94,10 +94,14 @@ HullBody make_hull_body(const TriMesh& mesh, const Params& p) {
   b.heading_gain = izz * wn * wn;
   b.heading_damping = 2 * izz * wn;  // critically damped
   b.open_water = {rho, p.water.kinematic_viscosity, eq.wetted_area, L, sp.form_factor};
-  if (sp.thrust > 0 && sp.power > 0)
-    throw SceneError("keys 'ship.thrust' and 'ship.power' are both set: give one propulsion",
-                     "ship.power");
-  if (sp.power > 0) {
+  // One propulsion (scene/keys.cpp validate refuses two); tables were checked there too.
+  if (!sp.thrust_table.empty() || !sp.thrust_schedule.empty()) {
+    const bool table = !sp.thrust_table.empty();
+    b.thrust.mode = table ? Thrust::Mode::kTable : Thrust::Mode::kSchedule;
+    const std::string why =
+        parse_pairs(table ? sp.thrust_table : sp.thrust_schedule, &b.thrust.x, &b.thrust.y);
+    if (!why.empty()) throw SceneError(why, table ? "ship.thrust_table" : "ship.thrust_schedule");
+  } else if (sp.power > 0) {
     b.thrust.mode = Thrust::Mode::kPower;
     b.thrust.power = sp.power;
     b.thrust.efficiency = sp.propulsive_efficiency;
@@ -127,12 +131,13 @@ Vec3 omega_world(const HullBodyState& s) {
 }
 
 void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_force,
-                     const Vec3& ice_moment_origin, HullBodyState& s, std::vector<Vec3>& scratch) {
+                     const Vec3& ice_moment_origin, double time, HullBodyState& s,
+                     std::vector<Vec3>& scratch) {
   const Vec3 origin = origin_of(b, s);
   const Submerged sub = submerged(mesh, s.rot, origin, b.level, scratch);
   const Vec3 buoyancy{0, 0, b.rho_g * sub.volume};
   const Vec3 v_body = transpose_times(s.rot, s.velocity);
-  s.thrust = thrust_at(b.thrust, v_body.x);
+  s.thrust = thrust_at(b.thrust, v_body.x, time);
   s.open_water = open_water_resistance(b.open_water, v_body.x);
   const Vec3 water_body{s.thrust - s.open_water, -b.sway_drag * std::abs(v_body.y) * v_body.y, 0};
   Vec3 f = ice_force + buoyancy + s.rot * water_body;

@@ -78,10 +78,12 @@ Vec3 origin_of(const HullBody& b, const HullBodyState& s);  // world position of
 Vec3 omega_world(const HullBodyState& s);
 
 // Sets s.force and s.moment from the ice's force (world, N) and moment about the ship
-// origin (world, N m) on the hull, and from everything else the header lists.
-// `scratch` is the hydrostatics' workspace (ship/hydrostatics.h), kept by the caller.
+// origin (world, N m) on the hull, and from everything else the header lists,
+// at `time` (s, for a thrust schedule). `scratch` is the hydrostatics' workspace
+// (ship/hydrostatics.h), kept by the caller.
 void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_force,
-                     const Vec3& ice_moment_origin, HullBodyState& s, std::vector<Vec3>& scratch);
+                     const Vec3& ice_moment_origin, double time, HullBodyState& s,
+                     std::vector<Vec3>& scratch);
 
 void kick(const HullBody& b, HullBodyState& s, double h);    // velocities by h s of force
 void drift(const HullBody& b, HullBodyState& s, double dt);  // pose by dt s of velocity

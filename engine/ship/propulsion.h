@@ -1,6 +1,7 @@
 // Propulsion and open-water resistance of a free hull (issue 16 item 2).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace icedem {
 
@@ -18,18 +19,27 @@ struct OpenWater {
 };
 double open_water_resistance(const OpenWater& ow, double speed);  // N, >= 0, odd in speed
 
-// Thrust T(v), N, along the ship's x axis. One of:
+// Thrust T(v, t), N, along the ship's x axis (negative: astern). One of:
 //   kConstant: T = thrust;
 //   kPower: T = eta P / v, capped at the bollard pull (ramming stops the ship, and eta P / v
-//     is infinite at rest).
+//     is infinite at rest);
+//   kTable: T(v) interpolated linearly in a table of speeds, held at its ends;
+//   kSchedule: T(t) from a schedule of times, each thrust held until the next time (a scripted
+//     manoeuvre: ram, back off, ram again).
 struct Thrust {
-  enum class Mode { kConstant, kPower } mode = Mode::kConstant;
-  double thrust = 0;        // N (kConstant)
-  double power = 0;         // W, delivered (kPower)
-  double efficiency = 0;    // eta_D, thrust power over delivered power (kPower)
-  double bollard_pull = 0;  // N, the cap (kPower)
+  enum class Mode { kConstant, kPower, kTable, kSchedule } mode = Mode::kConstant;
+  double thrust = 0;         // N (kConstant)
+  double power = 0;          // W, delivered (kPower)
+  double efficiency = 0;     // eta_D, thrust power over delivered power (kPower)
+  double bollard_pull = 0;   // N, the cap (kPower)
+  std::vector<double> x, y;  // kTable: speeds (m/s) and thrusts (N); kSchedule: times (s), N
 };
-double thrust_at(const Thrust& t, double speed);  // N
+double thrust_at(const Thrust& t, double speed, double time);  // N
+const char* thrust_mode_name(Thrust::Mode mode);  // "constant", "power", "table", "schedule"
+
+// Reads "a:b, a:b, ..." (numbers, a strictly increasing) into x and y. Returns an empty string,
+// or what is wrong, naming the entry.
+std::string parse_pairs(const std::string& text, std::vector<double>* x, std::vector<double>* y);
 
 // The bollard pull of the Finnish-Swedish ice class rules' net thrust (Juva and Riska 2002,
 // "On the power requirement in the Finnish-Swedish ice class rules", Helsinki University of

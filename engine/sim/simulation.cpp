@@ -343,7 +343,7 @@ void Simulation::Impl::compute_forces() {
       tri_peak[k] = std::max(tri_peak[k], pr);
     }
     ++tri_steps;
-    if (free_hull) evaluate_forces(body, hull.mesh, fw, moment, hb, hull_scratch);
+    if (free_hull) evaluate_forces(body, hull.mesh, fw, moment, t, hb, hull_scratch);
   }
   dissipated += diss;
 }
