@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/plots.h"
 #include "run_helpers.h"
 
 namespace icedem {
@@ -73,6 +74,34 @@ TEST(FreeHullRun, OneAndTwoThreadsGiveIdenticalResults) {
   ASSERT_EQ(test::icedem("run " + kScene + free + " --threads 2 --out " + (d / "two").string()), 0);
   EXPECT_EQ(test::slurp(d / "one" / "forces.csv"), test::slurp(d / "two" / "forces.csv"));
   EXPECT_EQ(test::slurp(d / "one" / "breaks.csv"), test::slurp(d / "two" / "breaks.csv"));
+  fs::remove_all(d);
+}
+
+// A sweep of free-hull cases over the ice thickness gives each case the speed it made over its
+// steady stage (its summary.json's mean_speed, to the 9 digits sweep.csv prints) beside
+// Lindqvist's balance speed, and draws sweep-speed.png. 20 kN drives the 16.4 t hull through
+// 0.2 m ice with a steady stage; the balance speed falls with thickness.
+TEST(FreeHullRun, SweepGivesEachCaseItsSpeedBesideLindqvistsBalanceSpeed) {
+  const fs::path d = test::temp_dir("free-sweep");
+  ASSERT_EQ(test::icedem("sweep " + kScene +
+                             " --set ship.motion=free --set ship.thrust=20000 --set ice.length=8.8"
+                             " --set run.duration=1.65 --vary ice.thickness=0.2,0.3 --jobs 2"
+                             " --threads 1 --out " +
+                             (d / "sweep").string(),
+                         (d / "log").string()),
+            0)
+      << test::slurp(d / "log");
+  const test::Csv c = test::read_csv(d / "sweep" / "sweep.csv");
+  ASSERT_EQ(c.rows.size(), 2u);
+  const auto j = nlohmann::json::parse(test::slurp(d / "sweep" / "case-000" / "summary.json"));
+  ASSERT_TRUE(j["mean_speed"].is_number());
+  const double v = j["mean_speed"];
+  EXPECT_NEAR(c.rows[0][c.col("mean_speed_mps")], v, 1e-8 * v);
+  EXPECT_GT(c.rows[0][c.col("lindqvist_balance_speed_mps")],
+            c.rows[1][c.col("lindqvist_balance_speed_mps")]);
+  if (cli::plots_available()) {
+    EXPECT_TRUE(fs::exists(d / "sweep" / "sweep-speed.png"));
+  }
   fs::remove_all(d);
 }
 

@@ -14,6 +14,9 @@
 #include "common/args.h"
 #include "core/vec3.h"
 #include "run_helpers.h"
+#include "scene/scene.h"
+#include "ship/free_hull.h"
+#include "ship/propulsion.h"
 
 namespace icedem::cli {
 namespace {
@@ -321,6 +324,38 @@ TEST(SweepReference, LindqvistTakesTheCasesMeasuredIceOverTheFlags) {
   EXPECT_EQ(measured.lindqvist_N, direct.lindqvist_N);
   EXPECT_GT(measured.lindqvist_N, assumed.lindqvist_N);
   EXPECT_EQ(measured.riska_N, assumed.riska_N);  // Riska's regression has no ice strength
+}
+
+// A free hull's balance speed with Lindqvist (issue 16 item 4): at the speed the reference
+// gives, the thrust equals Lindqvist's resistance there plus the open-water resistance (to the
+// bisection's 1e-6 m/s, times the slope of the resistance, well under 1e-4 of the thrust);
+// thicker ice gives a lower speed; ice Lindqvist puts above the thrust even at rest gives 0; a
+// kinematic hull has none.
+TEST(SweepReference, FreeHullBalanceSpeedIsWhereThrustMeetsLindqvistPlusOpenWater) {
+  Params p;
+  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
+  p.ship.draft = 0.9;
+  p.ship.speed = 1.5;
+  p.ice.thickness = 0.2;
+  const ReferenceAssumptions a;
+  EXPECT_TRUE(std::isnan(reference_resistance(p, a).balance_speed_mps));
+  p.ship.motion = "free";
+  p.ship.thrust = 20e3;
+  const Reference r = reference_resistance(p, a);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GT(r.balance_speed_mps, 0);
+  Params at = p;
+  at.ship.speed = r.balance_speed_mps;
+  const double r_lindqvist = reference_resistance(at, a).lindqvist_N;
+  const HullBody b = make_hull_body(load_mesh(hull_path(p)), p);
+  const double r_ow = open_water_resistance(b.open_water, r.balance_speed_mps);
+  EXPECT_NEAR(r_lindqvist + r_ow, 20e3, 1e-4 * 20e3);
+  p.ice.thickness = 0.3;
+  EXPECT_LT(reference_resistance(p, a).balance_speed_mps, r.balance_speed_mps);
+  p.ice.thickness = 0.6;
+  at = p, at.ship.speed = 0;
+  ASSERT_GT(reference_resistance(at, a).lindqvist_N, 20e3);
+  EXPECT_EQ(reference_resistance(p, a).balance_speed_mps, 0.0);
 }
 
 }  // namespace

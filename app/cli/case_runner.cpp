@@ -29,6 +29,7 @@
 #include "geometry/mesh.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
+#include "ship/free_hull.h"
 
 namespace icedem::cli {
 namespace fs = std::filesystem;
@@ -241,7 +242,7 @@ std::vector<PointResult> fold_seeds(const std::vector<CaseSpec>& cases,
     if (pt.spec.seed > 0) pt.spec.sets.pop_back();  // the seed's own set
     CaseOutcome& o = pt.outcome;
     CaseSummary& s = o.summary;
-    std::vector<double> mean, max, sd, broken, length, wall, contact, err;
+    std::vector<double> mean, max, sd, broken, length, wall, contact, speed, err;
     std::array<std::vector<double>, kHullRegions> reg;
     std::array<std::vector<double>, analysis::kIceStates> sta;
     bool all = true;
@@ -258,6 +259,7 @@ std::vector<PointResult> fold_seeds(const std::vector<CaseSpec>& cases,
       sd.push_back(r.std_resistance), broken.push_back(r.bonds_broken);
       length.push_back(r.breaking_length), wall.push_back(r.wall_seconds);
       contact.push_back(r.contact_mean_resistance);
+      speed.push_back(r.mean_speed);
       err.push_back(steady_mean_stderr(cases[k].dir, r));
       for (int q = 0; q < kHullRegions; ++q) reg[q].push_back(r.resistance_by_region[q]);
       for (int q = 0; q < analysis::kIceStates; ++q) sta[q].push_back(r.resistance_by_state[q]);
@@ -269,6 +271,7 @@ std::vector<PointResult> fold_seeds(const std::vector<CaseSpec>& cases,
     s.max_resistance = avg(max), s.std_resistance = avg(sd), s.bonds_broken = avg(broken);
     s.breaking_length = avg(length), s.wall_seconds = avg(wall);
     s.contact_mean_resistance = avg(contact);
+    s.mean_speed = avg(speed);
     for (int q = 0; q < kHullRegions; ++q) s.resistance_by_region[q] = avg(reg[q]);
     for (int q = 0; q < analysis::kIceStates; ++q) s.resistance_by_state[q] = avg(sta[q]);
   }
@@ -321,6 +324,7 @@ CaseSummary read_summary(const std::string& path) {
     for (int k = 0; k < analysis::kIceStates; ++k)
       s.resistance_by_state[k] = num(*it, analysis::kIceStateNames[k]);
   s.contact_mean_resistance = num(j, "contact_mean_resistance");
+  s.mean_speed = num(j, "mean_speed");
   s.mean_yaw_moment = num(j, "mean_yaw_moment");
   s.port_normal_force = num(j, "port_normal_force_mean");
   s.starboard_normal_force = num(j, "starboard_normal_force_mean");
@@ -702,6 +706,27 @@ Reference reference_resistance(const Params& p, const ReferenceAssumptions& a) {
     ri.speed_m_s = std::abs(p.ship.speed);
     r.riska_N = analysis::riska(ri).total_N;
     r.ok = true;
+    // The free hull's balance with Lindqvist: f(v) = T(v) - R_ow(v) - R_L(v) falls with v (the
+    // thrust is constant, tabled or eta P / v, the resistances grow), so bisection finds its
+    // one root in [0, 30] m/s.
+    if (p.ship.motion == "free" && p.ship.thrust_schedule.empty()) try {
+        const HullBody b = make_hull_body(load_mesh(hull_path(p)), p);
+        auto f = [&](double v) {
+          li.speed_m_s = v;
+          return thrust_at(b.thrust, v, 0) - open_water_resistance(b.open_water, v) -
+                 analysis::lindqvist(li).total_N;
+        };
+        double lo = 0, hi = 30;
+        if (f(lo) <= 0) {
+          r.balance_speed_mps = 0;
+        } else if (f(hi) < 0) {
+          while (hi - lo > 1e-6) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+          r.balance_speed_mps = 0.5 * (lo + hi);
+        }
+      } catch (const std::runtime_error&) {
+        // A body the run itself refuses (SceneError, MeshError): no balance speed, and the
+        // case's own run says why.
+      }
   } catch (const std::invalid_argument& e) {
     r.error = e.what();
   }

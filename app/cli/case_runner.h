@@ -82,6 +82,7 @@ struct CaseSummary {
   std::array<double, kHullRegions> resistance_by_region{kNaN, kNaN, kNaN, kNaN};
   std::array<double, analysis::kIceStates> resistance_by_state{kNaN, kNaN};
   double contact_mean_resistance = kNaN;  // N, while the stem is in the ice
+  double mean_speed = kNaN;               // m/s, steady stage (a free hull makes its own)
   double mean_yaw_moment = kNaN;          // N m, steady stage
   double port_normal_force = kNaN, starboard_normal_force = kNaN;  // N, steady-stage means
 };
@@ -180,6 +181,10 @@ struct Reference {
   double flexural_strength_pa = kNaN;  // sigma_f Lindqvist used (Pa)
   double youngs_modulus_pa = kNaN;     // E Lindqvist used (Pa)
   bool ice_from_scene = false;         // both came from the case's ice.* properties
+  // A free hull only (ship.motion = "free", thrust not scheduled in time): the speed at which
+  // its thrust T(v) meets Lindqvist's resistance plus its open-water resistance, T = R_L + R_ow
+  // (m/s), 0 when even the bollard thrust is below Lindqvist's resistance at rest; NaN else.
+  double balance_speed_mps = kNaN;
 };
 // Lindqvist and Riska for the case's hull, ice (ice.thickness, ice.density, water.density,
 // run.gravity), speed (ship.speed) and friction mu = wall.friction.

@@ -144,7 +144,8 @@ int cmd_sweep(int argc, char** argv) {
   for (const char* name : kHullRegionNames) csv << ",dem_" << name << "_N";
   for (const char* name : analysis::kIceStateNames) csv << ",dem_" << name << "_N";
   csv << ",lindqvist_crush_bend_N,lindqvist_submersion_N,contact_mean_resistance_N,point,seed,"
-         "lindqvist_crush_bend_speed_factor,lindqvist_submersion_speed_factor\n";
+         "lindqvist_crush_bend_speed_factor,lindqvist_submersion_speed_factor,mean_speed_mps,"
+         "lindqvist_balance_speed_mps\n";
   int failed = 0;
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseOutcome& o = res[k];
@@ -170,7 +171,8 @@ int cmd_sweep(int argc, char** argv) {
         << fmt(refs[k].lindqvist_submersion_N, 9) << ","
         << fmt(ok ? s.contact_mean_resistance : kNaN, 9) << "," << cases[k].point << ","
         << cases[k].seed << "," << fmt(refs[k].lindqvist_crush_bend_factor, 6) << ","
-        << fmt(refs[k].lindqvist_submersion_factor, 6) << "\n";
+        << fmt(refs[k].lindqvist_submersion_factor, 6) << "," << fmt(ok ? s.mean_speed : kNaN, 9)
+        << "," << fmt(refs[k].balance_speed_mps, 9) << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
@@ -439,6 +441,38 @@ int cmd_sweep(int argc, char** argv) {
           write_chart_png(cc, (fs::path(out) / "sweep-components.png").string(), w, h, &cerr);
   }
 
+  // sweep-speed.png, for free hulls (issue 16 item 4): the speed each case made over its steady
+  // stage beside the speed where its thrust meets Lindqvist's resistance plus open water.
+  bool have_speed_png = false;
+  {
+    const std::vector<size_t>& ks = groups.begin()->second;
+    Curve dem, lq;
+    dem.name = "DEM: mean speed over the steady stage";
+    lq.name = "Lindqvist: T(v) = R_Lindqvist(v) + R_ow(v)";
+    dem.color = rgb(31, 119, 180);
+    lq.color = rgb(214, 39, 40);
+    dem.points = lq.points = true;
+    dem.thickness = 2.5f, lq.thickness = 1.5f;
+    bool any = false;
+    for (size_t k : ks) {
+      dem.x.push_back(xval(k)), lq.x.push_back(xval(k));
+      dem.y.push_back(points[point_of[k]].outcome.summary.mean_speed);
+      lq.y.push_back(refs[k].balance_speed_mps);
+      any = any || std::isfinite(lq.y.back());
+    }
+    Chart sc;
+    sc.title = "Speed the free hull makes against " + ax.key + "  (" +
+               fs::path(ro.scene).stem().string() + ")";
+    sc.x_label = ch.x_label;
+    sc.y_label = "speed (m/s)";
+    sc.y_include_zero = true;
+    sc.curves = {dem, lq};
+    std::string serr;
+    if (any && plots_available())
+      have_speed_png =
+          write_chart_png(sc, (fs::path(out) / "sweep-speed.png").string(), w, h, &serr);
+  }
+
   // README.md
   std::ostringstream md;
   md << "# Sweep of " << ro.scene << "\n\n";
@@ -552,6 +586,14 @@ int cmd_sweep(int argc, char** argv) {
        << ax.key
        << "`, beside Lindqvist's crushing-plus-bending and submersion parts (thin), for the "
           "first\ncombination of the other keys.\n";
+  if (have_speed_png)
+    md << "\n## sweep-speed.png\n\nThe speed the free hull made over each case's steady stage "
+          "(bold, `mean_speed_mps`) against\n`"
+       << ax.key
+       << "`, beside the speed where its thrust meets Lindqvist's resistance plus its open-water "
+          "resistance\n(`lindqvist_balance_speed_mps`; 0: Lindqvist's resistance at rest is above "
+          "the thrust). A case that has\nnot reached its own balance in its record shows where "
+          "it was going, not where it would settle.\n";
   try {
     write_file_atomic((fs::path(out) / "README.md").string(), md.str());
   } catch (const OutputError& e) {
@@ -562,10 +604,10 @@ int cmd_sweep(int argc, char** argv) {
         "\nfit%s: mean resistance = %.4g + %.4g x %s kN (slope +- %.3g, R^2 = %.3f, %d points)\n",
         g.empty() ? "" : (" (" + g + ")").c_str(), f.intercept, f.slope, ax.key.c_str(),
         f.slope_stderr, f.r2, f.n);
-  std::printf("\nicedem sweep: sweep.csv%s%s%s and README.md in %s; %d of %zu case(s) failed\n",
+  std::printf("\nicedem sweep: sweep.csv%s%s%s%s and README.md in %s; %d of %zu case(s) failed\n",
               ensemble ? ", ensemble.csv" : "", have_png ? ", sweep.png" : "",
-              have_components_png ? ", sweep-components.png" : "", out.c_str(), failed,
-              cases.size());
+              have_components_png ? ", sweep-components.png" : "",
+              have_speed_png ? ", sweep-speed.png" : "", out.c_str(), failed, cases.size());
   return failed ? app::kExitFailed : app::kExitOk;
 }
 
