@@ -24,6 +24,10 @@ TEST(FreeHullRun, AnySceneRunsFreeWithOneSetAndTheIceSlowsAndLiftsTheShip) {
                          (d / "log").string()),
             0)
       << test::slurp(d / "log");
+  // The ice's energy books (energy.csv, with the hull's work as their input) close for a free
+  // hull as for a kinematic one: the run's energy watch raises no event.
+  EXPECT_EQ(test::slurp(d / "log").find("energy watch"), std::string::npos)
+      << test::slurp(d / "log");
   const test::Csv c = test::read_csv(d / "run" / "forces.csv");
   ASSERT_GT(c.rows.size(), 10u);
   const auto& first = c.rows.front();
