@@ -101,6 +101,10 @@ TEST(FreeHullRun, SweepGivesEachCaseItsSpeedBesideLindqvistsBalanceSpeed) {
   ASSERT_TRUE(j["mean_speed"].is_number());
   const double v = j["mean_speed"];
   EXPECT_NEAR(c.rows[0][c.col("mean_speed_mps")], v, 1e-8 * v);
+  // Lindqvist is evaluated at the speed the case made, not at the 1.5 m/s it started with:
+  // his first speed factor is 1 + 1.4 v / sqrt(g h) (printed to 6 digits).
+  EXPECT_NEAR(c.rows[0][c.col("lindqvist_crush_bend_speed_factor")],
+              1 + 1.4 * v / std::sqrt(9.81 * 0.2), 1e-5);
   EXPECT_GT(c.rows[0][c.col("lindqvist_balance_speed_mps")],
             c.rows[1][c.col("lindqvist_balance_speed_mps")]);
   if (cli::plots_available()) {

@@ -111,6 +111,15 @@ int cmd_sweep(int argc, char** argv) {
     }
     have_params[k] = true;
     refs[k] = reference_resistance(params[k], ra);
+    // A free hull makes its own speed: Lindqvist and Riska are evaluated at the speed it made
+    // over its steady stage, not at the ship.speed it started with; the balance speed stays.
+    if (params[k].ship.motion == "free" && std::isfinite(res[k].summary.mean_speed)) {
+      Params at = params[k];
+      at.ship.speed = res[k].summary.mean_speed;
+      const double balance = refs[k].balance_speed_mps;
+      refs[k] = reference_resistance(at, ra);
+      refs[k].balance_speed_mps = balance;
+    }
     if (hull_note.empty()) {
       const HullDims d = hull_dims(params[k]);
       hull_note = d.ok ? d.source : d.error;
@@ -362,7 +371,10 @@ int cmd_sweep(int argc, char** argv) {
     rk.color = rgb(44, 160, 44);
     lq.thickness = rk.thickness = 2.0f;
     const size_t k0 = ks.front();
-    if (numeric && ax.values.size() >= 2 && have_params[k0]) {
+    // Dense curves at ship.speed, except for a free hull, whose references are at each case's
+    // own speed (points).
+    const bool free_hull = have_params[k0] && params[k0].ship.motion == "free";
+    if (numeric && ax.values.size() >= 2 && have_params[k0] && !free_hull) {
       double lo = INFINITY, hi = -INFINITY;
       for (size_t k : ks) lo = std::min(lo, xval(k)), hi = std::max(hi, xval(k));
       for (int i = 0; i <= 40; ++i) {
@@ -573,7 +585,13 @@ int cmd_sweep(int argc, char** argv) {
         "  each case used (lindqvist_sigma_f_Pa, lindqvist_E_Pa).\n"
         "- Riska et al. (1997): the same L, B, T, L_bow, L_par and phi; a regression on Baltic "
         "merchant\n"
-        "  ships, a second independent estimate.\n\n";
+        "  ships, a second independent estimate.\n"
+     << (have_params[0] && params[0].ship.motion == "free"
+             ? "- A free hull (ship.motion = free) makes its own speed: both are evaluated at the "
+               "speed each case\n  made over its steady stage (mean_speed_mps), not at "
+               "ship.speed.\n"
+             : "")
+     << "\n";
   md << "## sweep.png\n\n"
      << (have_png
              ? "Mean (bold) and max (thin) DEM resistance over the steady stage against `" +
