@@ -6,6 +6,16 @@ target_compile_definitions(icedem_tests PRIVATE
   ICEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ICEDEM_BINARY="$<TARGET_FILE:icedem>")
 target_link_libraries(icedem_tests PRIVATE icedem_cli GTest::gtest_main nlohmann_json::nlohmann_json)
+# GoogleTest's and nlohmann/json's headers are most of each test file's compile time: built
+# once (CI builds the suite twice, normal and sanitized, on 2 cores).
+# GCC 12 at -O3 warns of out-of-bounds copies and overflows inside std::string's own concatenation (a false
+# positive that comes and goes with inlining, so with the header set and even the path length of
+# ICEDEM_SOURCE_DIR): the tests' string building is not where array bounds are at stake.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(icedem_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+target_precompile_headers(icedem_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <filesystem>
+  <string> <vector> <cmath>)
 add_dependencies(icedem_tests icedem)
 include(GoogleTest)
 # Under the sanitizers, LeakSanitizer skips leaks inside the system's GL and window libraries

@@ -30,6 +30,16 @@ inline bool short_runs() {
   return e && e[0] == '1';
 }
 
+// `--set`s that give tests/scenes/tiny-ship.toml a steady stage: a 9.5 m cover and 1.8 s.
+// Under ICEDEM_TEST_SHORT, on one layer of 0.4 m spheres instead of two of 0.2 m, at a
+// twentieth of the cost: the tests that use it check how seeds and cases fold into a table,
+// which the resolution does not change.
+inline std::string tiny_ship_with_steady_stage() {
+  return short_runs()
+             ? " --set ice.length=9.5 --set run.duration=1.8 --set ice.particle_diameter=0.4"
+             : " --set ice.length=9.5 --set run.duration=1.8";
+}
+
 inline std::string source(const std::string& rel) {
   return std::string(ICEDEM_SOURCE_DIR) + "/" + rel;
 }

@@ -113,6 +113,47 @@ TEST(FreeHullRun, SweepGivesEachCaseItsSpeedBesideLindqvistsBalanceSpeed) {
   fs::remove_all(d);
 }
 
+// --start-speed balance (issue 16 item 4): each case starts at its Lindqvist balance speed,
+// which sweep.csv states beside it, and its first row shows it there. Over the first output
+// interval (0.02 s, before the 0.05 m gap closes) the net force is the thrust less the open-
+// water resistance, and the balance speed is below the open-water speed, so the speed rises by
+// at least 0 and at most T dt / m from the start.
+TEST(FreeHullRun, SweepStartsEachCaseAtItsLindqvistBalanceSpeedWhenAsked) {
+  const fs::path d = test::temp_dir("free-sweep-start");
+  const std::string sweep = "sweep " + kScene +
+                            " --set ship.motion=free --set ship.thrust=20000 --set run.duration=0.1"
+                            " --vary ice.thickness=0.15,0.2 --start-speed balance --jobs 2"
+                            " --threads 1 --out ";
+  ASSERT_EQ(test::icedem(sweep + (d / "sweep").string(), (d / "log").string()), 0)
+      << test::slurp(d / "log");
+  const test::Csv c = test::read_csv(d / "sweep" / "sweep.csv");
+  ASSERT_EQ(c.rows.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const double balance = c.rows[k][c.col("lindqvist_balance_speed_mps")];
+    ASSERT_GT(balance, 0) << k;
+    EXPECT_NEAR(c.rows[k][c.col("start_speed_mps")], balance, 1e-8 * balance) << k;
+    const fs::path dir = d / "sweep" / ("case-00" + std::to_string(k));
+    const auto j = nlohmann::json::parse(test::slurp(dir / "summary.json"));
+    const double m = j["ship_body"]["mass_kg"];
+    const test::Csv f = test::read_csv(dir / "forces.csv");
+    const double t = f.rows[0][f.col("t")], v = f.rows[0][f.col("ship_speed")];
+    EXPECT_GE(v, balance * (1 - 1e-9)) << k;
+    EXPECT_LE(v, balance + 20000 * t / m) << k;
+  }
+  EXPECT_GT(c.rows[0][c.col("start_speed_mps")], c.rows[1][c.col("start_speed_mps")]);
+  // A kinematic hull has no balance speed, and the sweep cannot also vary ship.speed.
+  std::string log = (d / "bad").string();
+  EXPECT_EQ(
+      test::icedem("sweep " + kScene + " --vary ice.thickness=0.2 --start-speed balance --out " +
+                       (d / "k").string(),
+                   log),
+      2);
+  EXPECT_NE(test::slurp(log).find("needs free hulls"), std::string::npos) << test::slurp(log);
+  EXPECT_EQ(test::icedem(sweep + (d / "v").string() + " --vary ship.speed=1,2", log), 2);
+  EXPECT_NE(test::slurp(log).find("cannot also be varied"), std::string::npos) << test::slurp(log);
+  fs::remove_all(d);
+}
+
 // Exit 2 and a message naming the key: a hull that cannot float at any draft, a centre of
 // gravity outside the hull, a negative power, a motion that is not one of the two.
 TEST(FreeHullRun, BadBodyIsRefusedNamingTheKey) {

@@ -40,8 +40,8 @@ TEST(RunEnsemble, SeedsAreRandomPackingsOrOnALatticeStartingGapsOneNthOfASphereA
 // fracture), and each seed's folder records the set it ran with.
 TEST(RunEnsemble, MeanAndIntervalComeFromTheSeedsOwnSummaries) {
   const fs::path d = temp_dir("run-ensemble");
-  ASSERT_EQ(icedem("run " + source("tests/scenes/tiny-ship.toml") +
-                       " --set ice.length=9.5 --set run.duration=1.8 --seeds 2 --jobs 2 "
+  ASSERT_EQ(icedem("run " + source("tests/scenes/tiny-ship.toml") + tiny_ship_with_steady_stage() +
+                       " --seeds 2 --jobs 2 "
                        "--threads 1 --out " +
                        (d / "e").string(),
                    (d / "log.txt").string()),

@@ -101,7 +101,8 @@ TEST(StudyCommand, SeedsFoldIntoOneCaseWhoseNoiseIsTheSpreadOfItsRealisations) {
   const fs::path d = test::temp_dir("study-seeds");
   const fs::path out = d / "study";
   ASSERT_EQ(test::icedem("study " + test::source("tests/scenes/tiny-ship.toml") +
-                             " --set ice.length=9.5 --set run.duration=1.8 --seeds 2"
+                             test::tiny_ship_with_steady_stage() +
+                             " --seeds 2"
                              " --vary run.dt=9e-5,1e-4 --jobs 2 --threads 1 --out " +
                              out.string(),
                          (d / "log.txt").string()),

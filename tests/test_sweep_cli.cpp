@@ -128,7 +128,8 @@ TEST(SweepCommand, SeedsGiveEachPointAnIntervalAndComponentsSumToTheMean) {
   const fs::path d = test::temp_dir("sweep-seeds");
   const fs::path out = d / "sweep";
   ASSERT_EQ(test::icedem("sweep " + test::source("tests/scenes/tiny-ship.toml") +
-                             " --set ice.length=9.5 --set run.duration=1.8 --seeds 2"
+                             test::tiny_ship_with_steady_stage() +
+                             " --seeds 2"
                              " --vary wall.friction=0.1,0.2 --jobs 2 --threads 1 --out " +
                              out.string(),
                          (d / "log.txt").string()),

@@ -51,6 +51,37 @@ std::string lindqvist_ice_note(const std::vector<Reference>& refs, const Referen
   return "sigma_f " + fmt(sf / 1e6, 3) + " MPa, E " + fmt(e / 1e9, 3) + " GPa (" + source + ")";
 }
 
+// --start-speed balance: each case's ship.speed becomes its Lindqvist balance speed (thrust =
+// Lindqvist + open water, case_runner.h Reference), appended to the case's sets so that its
+// case.json records it and a rerun of the same command finds the same cases complete.
+void start_at_balance(Batch& batch, const ReferenceAssumptions& ra) {
+  for (const VaryAxis& a : batch.axes)
+    if (a.key == "ship.speed")
+      throw app::ArgError(
+          "icedem sweep: --start-speed balance sets ship.speed itself; it cannot also be varied");
+  for (CaseSpec& c : batch.cases) {
+    Params p;
+    std::string err;
+    if (!case_params(batch.runner, c, &p, &err))
+      throw app::ArgError("icedem sweep: --start-speed balance: " +
+                          fs::path(c.dir).filename().string() + ": " + err);
+    if (p.ship.motion != "free" ||
+        !(p.ship.thrust > 0 || p.ship.power > 0 || !p.ship.thrust_table.empty()))
+      throw app::ArgError(
+          "icedem sweep: --start-speed balance needs free hulls under a "
+          "ship.thrust, ship.power or ship.thrust_table; " +
+          fs::path(c.dir).filename().string() + " has ship.motion = \"" + p.ship.motion + "\"" +
+          (p.ship.motion == "free" ? " and none of them" : ""));
+    const double v = reference_resistance(p, ra).balance_speed_mps;
+    if (!std::isfinite(v))
+      throw app::ArgError(
+          "icedem sweep: --start-speed balance: " + fs::path(c.dir).filename().string() +
+          ": no Lindqvist balance speed (the hull or its body is refused; run "
+          "the case alone to see why)");
+    c.sets.push_back("ship.speed=" + fmt(v, 9));
+  }
+}
+
 }  // namespace
 
 int cmd_sweep(int argc, char** argv) {
@@ -73,6 +104,11 @@ int cmd_sweep(int argc, char** argv) {
               "sigma_f Lindqvist assumes for a case without ice.flexural_strength (Pa)");
   args.option("ice-modulus", "PA", "2e9",
               "E Lindqvist assumes for a case without ice.youngs_modulus (Pa)");
+  args.option(
+      "start-speed", "scene|balance", "scene",
+      "each case starts at the scene's ship.speed, or (free hulls under a thrust, power or\n"
+      "thrust table) at its Lindqvist balance speed, so the run simulates only the\n"
+      "approach to the DEM's own balance (0 where Lindqvist says the ship is beset)");
 
   Batch batch;
   ReferenceAssumptions ra;
@@ -83,6 +119,11 @@ int cmd_sweep(int argc, char** argv) {
     if (!(ra.flexural_strength_pa > 0) || !(ra.youngs_modulus_pa > 0))
       throw app::ArgError("icedem sweep: --sigma-f and --ice-modulus must be > 0");
     batch = parse_batch_options(args, "sweep");
+    if (args.get("start-speed") == "balance")
+      start_at_balance(batch, ra);
+    else if (args.get("start-speed") != "scene")
+      throw app::ArgError("icedem sweep: --start-speed is 'scene' or 'balance', not '" +
+                          args.get("start-speed") + "'");
   } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return app::kExitBadInput;
@@ -154,7 +195,7 @@ int cmd_sweep(int argc, char** argv) {
   for (const char* name : analysis::kIceStateNames) csv << ",dem_" << name << "_N";
   csv << ",lindqvist_crush_bend_N,lindqvist_submersion_N,contact_mean_resistance_N,point,seed,"
          "lindqvist_crush_bend_speed_factor,lindqvist_submersion_speed_factor,mean_speed_mps,"
-         "lindqvist_balance_speed_mps\n";
+         "lindqvist_balance_speed_mps,start_speed_mps\n";
   int failed = 0;
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseOutcome& o = res[k];
@@ -181,7 +222,8 @@ int cmd_sweep(int argc, char** argv) {
         << fmt(ok ? s.contact_mean_resistance : kNaN, 9) << "," << cases[k].point << ","
         << cases[k].seed << "," << fmt(refs[k].lindqvist_crush_bend_factor, 6) << ","
         << fmt(refs[k].lindqvist_submersion_factor, 6) << "," << fmt(ok ? s.mean_speed : kNaN, 9)
-        << "," << fmt(refs[k].balance_speed_mps, 9) << "\n";
+        << "," << fmt(refs[k].balance_speed_mps, 9) << ","
+        << fmt(have_params[k] ? params[k].ship.speed : kNaN, 9) << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());

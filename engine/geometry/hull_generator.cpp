@@ -8,7 +8,10 @@ namespace icedem {
 // The hull is the convex solid 0 <= z <= H, |y| <= B/2, x >= -L/2, cut by the two bow
 // planes. Each horizontal section is a loop with the same number of points at every level
 // (stem, port chain, transom, starboard chain), so the side surface is a grid of planar
-// quads and the bottom and deck are grids between the port and starboard chains.
+// quads and the bottom and deck are grids between the port and starboard chains. The stern
+// run, if any, then maps each vertex abaft its start: y scaled by the beam's taper, z moved so
+// the bottom rises while the deck stays (an orientation-preserving map: the Jacobian is the
+// product of the two positive factors, so the mesh stays closed and outward).
 TriMesh generate_hull(const HullSpec& s) {
   const double deg = kPi / 180.0;
   const double tphi = std::tan(s.stem_angle_deg * deg),
@@ -26,21 +29,39 @@ TriMesh generate_hull(const HullSpec& s) {
         "hull: the bow (stem rake + entrance) is longer than the ship; raise the angles or the "
         "length");
 
+  const double x_transom = -0.5 * s.length;
+  const double x_run = x_transom + s.stern_run;  // where the aft body begins
+  const double transom_half = s.transom_beam > 0 ? 0.5 * s.transom_beam : half;
+  if (!(s.stern_run >= 0 && s.transom_beam >= 0 && s.transom_rise >= 0))
+    throw MeshError("hull: stern run, transom beam and transom rise must be >= 0");
+  if (s.stern_run > 0 && x_run >= x_shoulder(0))
+    throw MeshError("hull: the stern run reaches into the bow; shorten it or lengthen the ship");
+  if (transom_half > half) throw MeshError("hull: the transom beam is wider than the beam");
+  if (s.transom_rise >= s.depth)
+    throw MeshError("hull: the transom rise is not below the deck (depth H)");
+  if (s.stern_run == 0 && (transom_half != half || s.transom_rise > 0))
+    throw MeshError("hull: a transom beam or rise needs a stern run > 0");
+
   const int nz = std::max(1, static_cast<int>(std::ceil(s.depth / s.cell)));
   const int nb = std::max(
       1, static_cast<int>(std::ceil(half / std::sin(s.entrance_angle_deg * deg) / s.cell)));
-  const int ns =
-      std::max(1, static_cast<int>(std::ceil((x_shoulder(0) + 0.5 * s.length) / s.cell)));
+  // Points from the shoulder to the stern run's start, and along the run (a column of
+  // vertices at the run's start keeps its kink sharp).
+  const int ns1 = std::max(1, static_cast<int>(std::ceil((x_shoulder(0) - x_run) / s.cell)));
+  const int ns2 =
+      s.stern_run > 0 ? std::max(1, static_cast<int>(std::ceil(s.stern_run / s.cell))) : 0;
+  const int ns = ns1 + ns2;
   const int ny = std::max(2, static_cast<int>(std::ceil(s.beam / s.cell)));
   const int m = nb + ns;          // points along one side chain after the stem
   const int q_loop = 2 * m + ny;  // points per level
 
   // Port chain point i (0 = stem) at height z.
   auto port = [&](int i, double z) -> Vec3 {
-    const Vec3 stem{x_stem(z), 0, z}, shoulder{x_shoulder(z), half, z},
-        stern{-0.5 * s.length, half, z};
+    const Vec3 stem{x_stem(z), 0, z}, shoulder{x_shoulder(z), half, z}, run{x_run, half, z},
+        stern{x_transom, half, z};
     if (i <= nb) return stem + (shoulder - stem) * (static_cast<double>(i) / nb);
-    return shoulder + (stern - shoulder) * (static_cast<double>(i - nb) / ns);
+    if (i <= nb + ns1) return shoulder + (run - shoulder) * (static_cast<double>(i - nb) / ns1);
+    return run + (stern - run) * (static_cast<double>(i - nb - ns1) / ns2);
   };
 
   TriMesh mesh;
@@ -95,6 +116,14 @@ TriMesh generate_hull(const HullSpec& s) {
         tri(row[i][k], row[i + 1][k + 1], row[i][k + 1]);
       }
   }
+  if (s.stern_run > 0)
+    for (Vec3& v : mesh.vertices) {
+      if (v.x >= x_run) continue;
+      const double f = (x_run - v.x) / s.stern_run;  // 0 at the run's start, 1 at the transom
+      const double bottom = f * s.transom_rise;
+      v.y *= 1 - f * (1 - transom_half / half);
+      v.z = bottom + v.z * (s.depth - bottom) / s.depth;
+    }
   check_hull(mesh, "generated hull");
   return mesh;
 }
