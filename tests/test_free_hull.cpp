@@ -371,6 +371,62 @@ TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
   EXPECT_NEAR(fre.stem_travel_now(), kin.stem_travel_now(), 1e-5);
 }
 
+// A turning course (ship.turn_radius = R, to port): the autopilot turns the heading at U / R,
+// U the speed over ground, so once its transient has gone (critically damped with a 30 s
+// period: e^(-w t) (1 + w t) < 1e-4 after 60 s) G's path has the curvature 1 / R at any speed,
+// whatever drift angle the sway lift and drag settle at. The circle fitted to G's track from 60
+// to 150 s (a half turn at 1.5 m/s) has radius R; the tolerance, 1 %, covers the slow change of
+// the drift angle as the ship slows in the turn (its holding thrust is the straight course's)
+// and the heading's lag, which changes as the yaw drag the autopilot works against does.
+TEST(FreeHull, TurningCourseKeepsCentreOfGravityOnTheCircleOfTheTurnRadius) {
+  const TriMesh mesh = load_mesh(test::source("assets/hulls/small-icebreaker.obj"));
+  Params p;
+  p.ship.draft = 0.9;
+  p.ship.speed = 1.5;
+  p.ship.start_gap = 500;
+  p.ship.motion = "free";
+  p.bond.enabled = false;
+  p.contact.enabled = false;
+  p.boundary.enabled = false;
+  p.run.dt = 4e-3;
+  for (const double radius : {40.0, -60.0}) {
+    p.ship.turn_radius = radius;
+    Particles P;
+    P.resize(1);
+    set_sphere(P, 0, {0, 0, 0}, 1.0, 970);
+    P.flags[0] |= kFixed;
+    Simulation sim(p, &mesh, std::move(P), Bonds{});
+    // Kasa's algebraic circle fit: x^2 + y^2 + D x + E y + F = 0 by least squares.
+    double a[3][4] = {};
+    while (sim.time() < 150) {
+      sim.step();
+      if (sim.time() < 60) continue;
+      const Vec3 g = sim.hull_body_state()->position;
+      const double row[4] = {g.x, g.y, 1, -(g.x * g.x + g.y * g.y)};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) a[i][j] += row[i] * row[j];
+    }
+    for (int i = 0; i < 3; ++i)  // Gauss-Jordan on the normal equations
+      for (int k = 0; k < 3; ++k) {
+        if (k == i) continue;
+        const double f = a[k][i] / a[i][i];
+        for (int j = 0; j < 4; ++j) a[k][j] -= f * a[i][j];
+      }
+    const double D = a[0][3] / a[0][0], E = a[1][3] / a[1][1], F = a[2][3] / a[2][2];
+    const double fitted = std::sqrt(D * D / 4 + E * E / 4 - F);
+    const HullBodyState& hb = *sim.hull_body_state();
+    const Vec3 v_body = transpose_times(hb.rot, hb.velocity);
+    std::printf("[turn] R %+.0f m: fitted %.3f m, speed %.3f m/s, drift angle %.2f deg\n", radius,
+                fitted, v_body.x, std::atan2(-v_body.y, v_body.x) * 180 / kPi);
+    EXPECT_NEAR(fitted, std::abs(radius), 0.01 * std::abs(radius)) << "R " << radius;
+    // Turning to port (R > 0), the centre lies to port (+y) of the start; to starboard, -y.
+    EXPECT_GT(-E / 2 * radius, 0) << "R " << radius;
+    EXPECT_GT(sim.ship_motion().speed, 0.5) << "R " << radius;
+    // The stages' travel on a turning course is the distance over ground.
+    EXPECT_GT(sim.stem_travel_now(), 0.9 * 1.0 * 150 - 500) << "R " << radius;
+  }
+}
+
 // The box, free at 1 m/s under the thrust that holds 1 m/s in open water, pushes a floating
 // bonded plate (4 m x 12 m x 0.4 m, one layer of 0.4 m spheres, bonds too strong to break, no
 // boundary) ahead of it. The spheres feel no water drag here, so the only horizontal forces from

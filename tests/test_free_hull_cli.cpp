@@ -166,7 +166,6 @@ TEST(FreeHullRun, BadBodyIsRefusedNamingTheKey) {
                {"ship.cg_z=5", "ship.cg_z", "outside the hull"},
                {"ship.power=-1", "ship.power", "not physical"},
                {"ship.motion=flying", "ship.motion", "expected kinematic or free"},
-               {"ship.turn_radius=300", "ship.turn_radius", "straight course"},
                {"'ship.thrust_table=\"2:100, 1:50\"'", "ship.thrust_table", "entry 2"},
                {"ship.power=1e6 --set ship.thrust=5e3", "ship.power", "give one propulsion"}};
   for (const auto& c : cases) {

@@ -153,7 +153,8 @@ const std::vector<Key>& keys() {
           "keel depth below the water line (Table 1); < 0 holds the keel above it (an indenter)"),
       NUM("ship.speed", ship.speed, "m/s", non_negative(), "ship speed (Table 2)"),
       NUM("ship.turn_radius", ship.turn_radius, "m", any(),
-          "0 = straight; > 0 turns to port on this radius, < 0 to starboard"),
+          "0 = straight; > 0 turns to port on this radius, < 0 to starboard (a free hull's "
+          "autopilot turns its heading at U / R, so G runs on this circle)"),
       NUM("ship.start_gap", ship.start_gap, "m", any(),
           "open water between the waterline stem and the ice edge at t = 0 (< 0 starts inside)"),
       NUM("ship.y_offset", ship.y_offset, "m", any(), "lateral offset of the track"),
@@ -471,12 +472,6 @@ void validate(const Params& p) {
   if (p.ship.motion != "kinematic" && p.ship.motion != "free")
     throw SceneError("key 'ship.motion' = \"" + p.ship.motion + "\": expected kinematic or free",
                      "ship.motion");
-  if (p.ship.motion == "free" && p.ship.turn_radius != 0)
-    throw SceneError("key 'ship.turn_radius' = " + format_number(p.ship.turn_radius) +
-                         " with ship.motion = \"free\": a free hull holds a straight course "
-                         "(its autopilot keeps the initial heading); turning under a rudder is "
-                         "not built yet",
-                     "ship.turn_radius");
   // One propulsion at most: ship.thrust, ship.power, ship.thrust_table or ship.thrust_schedule.
   {
     const char* given[4];

@@ -90,6 +90,13 @@ HullBody make_hull_body(const TriMesh& mesh, const Params& p) {
   // Cross-flow drag of the underwater lateral plane, C_D = 1 (a flat plate broadside).
   b.sway_drag = 0.5 * rho * 1.0 * L * T;
   b.yaw_drag = 0.5 * rho * 1.0 * T * std::pow(L, 4) / 32;  // int |x| x^2 dx over +-L/2
+  // Lift in sway: the underwater hull as a wing of span T reflected in the free surface (span
+  // 2 T, half of its lift on the real half), Jones' low-aspect-ratio lift L = (pi / 4) rho U^2
+  // b^2 alpha halved, with alpha = v / U: F_y = -(pi / 2) rho T^2 U v. This is the leading
+  // term of Clarke's slender-body Y'_v = -pi (T / L)^2 (Clarke, Gedling and Hine 1983); its
+  // yaw moment (the destabilising Munk moment) is left to the autopilot.
+  b.sway_lift = 0.5 * kPi * rho * T * T;
+  b.curvature = sp.turn_radius != 0 ? 1 / sp.turn_radius : 0;
   const double izz = b.inertia.z + b.added_inertia.z, wn = 2 * kPi / sp.heading_period;
   b.heading_gain = izz * wn * wn;
   b.heading_damping = 2 * izz * wn;  // critically damped
@@ -139,7 +146,9 @@ void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_for
   const Vec3 v_body = transpose_times(s.rot, s.velocity);
   s.thrust = thrust_at(b.thrust, v_body.x, time);
   s.open_water = open_water_resistance(b.open_water, v_body.x);
-  const Vec3 water_body{s.thrust - s.open_water, -b.sway_drag * std::abs(v_body.y) * v_body.y, 0};
+  const Vec3 water_body{
+      s.thrust - s.open_water,
+      -(b.sway_drag * std::abs(v_body.y) + b.sway_lift * std::abs(v_body.x)) * v_body.y, 0};
   Vec3 f = ice_force + buoyancy + s.rot * water_body;
   f.z += -b.mass * b.gravity - b.heave_damping * s.velocity.z;
   const Vec3 g_to_origin = origin - s.position;
@@ -147,10 +156,11 @@ void evaluate_forces(const HullBody& b, const TriMesh& mesh, const Vec3& ice_for
       ice_moment_origin + cross(g_to_origin, ice_force) + cross(sub.centre - s.position, buoyancy);
   Vec3 m = transpose_times(s.rot, m_world);
   const double yaw_error = wrap_angle(attitude(s.rot).yaw - s.heading_ref);
+  const double rate_ref = b.curvature * std::hypot(s.velocity.x, s.velocity.y);  // rad/s
   m.x -= b.rot_damping.x * s.omega.x;
   m.y -= b.rot_damping.y * s.omega.y;
   m.z -= b.yaw_drag * std::abs(s.omega.z) * s.omega.z + b.heading_gain * yaw_error +
-         b.heading_damping * s.omega.z;
+         b.heading_damping * (s.omega.z - rate_ref);
   s.force = f;
   s.moment = m;
 }
@@ -168,7 +178,10 @@ void kick(const HullBody& b, HullBodyState& s, double h) {
   s.omega += Vec3{torque.x / I.x, torque.y / I.y, torque.z / I.z} * h;
 }
 
-void drift(const HullBody&, HullBodyState& s, double dt) {
+void drift(const HullBody& b, HullBodyState& s, double dt) {
+  const double ground = std::hypot(s.velocity.x, s.velocity.y) * dt;
+  s.heading_ref += b.curvature * ground;
+  s.travel += ground;
   s.position += s.velocity * dt;
   s.rot = orthonormalised(s.rot * rotation_vector(s.omega * dt));
 }

@@ -9,8 +9,10 @@
 //   speed (ship/propulsion.h);
 //   the water's reaction to motion, as documented approximations (README "The ship as a
 //   body"): added mass in every degree of freedom, linear damping in heave, pitch and roll as
-//   fractions of critical, quadratic cross-flow drag in sway and yaw;
-//   an autopilot's yaw moment holding the initial heading.
+//   fractions of critical, quadratic cross-flow drag in sway and yaw, and the hull's lift in
+//   sway as a low-aspect-ratio wing (slender-body theory);
+//   an autopilot's yaw moment holding the initial heading, or on a turning course
+//   (ship.turn_radius) a heading that turns at U / R, so that G runs on a circle of radius R.
 //
 // Integration: the same velocity Verlet as the spheres (half kick, drift, forces, half kick),
 // at the DEM's time step. The hull is 1e5 times heavier than a sphere: the contact's stable
@@ -40,6 +42,8 @@ struct HullBody {
   double heave_damping = 0;    // N s/m, linear
   double sway_drag = 0;        // N s^2/m^2: F_y = -sway_drag |v| v
   double yaw_drag = 0;         // N m s^2: M_z = -yaw_drag |r| r
+  double sway_lift = 0;        // N s^2/m^2: F_y = -sway_lift |u| v, u the surge speed
+  double curvature = 0;        // 1/m, the course: 1 / ship.turn_radius (> 0 to port), 0 straight
   double heading_gain = 0;     // N m / rad, the autopilot's stiffness
   double heading_damping = 0;  // N m s, and its damping
   OpenWater open_water;
@@ -67,8 +71,10 @@ struct HullBodyState {
   Vec3 omega;                         // rad/s, ship frame
   Vec3 force;                         // N, world, all forces of the last evaluation
   Vec3 moment;                        // N m, ship frame, about G
-  double heading_ref = 0;             // rad, the heading the autopilot holds
+  double heading_ref = 0;             // rad, the heading the autopilot holds (it turns at
+                                      // curvature times the speed over ground)
   double thrust = 0, open_water = 0;  // N, last evaluation
+  double travel = 0;                  // m, G's distance over ground since t = 0
 };
 
 // The state at t = 0: the ship frame's origin at `origin`, upright, at `speed` along x.

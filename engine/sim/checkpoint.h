@@ -19,7 +19,8 @@ struct CheckpointError : std::runtime_error {
 // 6: one hull contact per sphere; the count of released boundary particles.
 // 7: forces rows carry the resistance by hull region and by ice state.
 // 8: the free hull's body state; HullLoad carries the ice's moment; forces rows the motions.
-constexpr uint32_t kCheckpointVersion = 8;
+// 9: the free hull's body state carries its distance over ground (a turning free hull).
+constexpr uint32_t kCheckpointVersion = 9;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

@@ -465,6 +465,9 @@ double Simulation::stem_travel(double t) const {
 double Simulation::stem_travel_now() const {
   const Impl& m = *impl_;
   if (!m.free_hull) return stem_travel(m.t);
+  // On a turning course: the distance over ground past the ice edge, as the kinematic hull's
+  // v t - start_gap (G's distance, which the stem's equals on a circle once the turn is set).
+  if (m.body.curvature != 0) return m.hb.travel - m.p.ship.start_gap;
   // The waterline stem's advance along the initial heading (+x) past the ice edge.
   const ShipPose sp = m.pose(m.t);
   return sp.position.x + (sp.rot * Vec3{m.stem_x, 0, m.p.ship.draft}).x - m.p.ice.start_x;
