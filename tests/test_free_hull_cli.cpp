@@ -107,6 +107,8 @@ TEST(FreeHullRun, SweepGivesEachCaseItsSpeedBesideLindqvistsBalanceSpeed) {
               1 + 1.4 * v / std::sqrt(9.81 * 0.2), 1e-5);
   EXPECT_GT(c.rows[0][c.col("lindqvist_balance_speed_mps")],
             c.rows[1][c.col("lindqvist_balance_speed_mps")]);
+  // The balance estimate on the case's own resistance (SweepReference.DemBalanceEstimate...).
+  EXPECT_GT(c.rows[0][c.col("dem_balance_speed_estimate_mps")], 0);
   if (cli::plots_available()) {
     EXPECT_TRUE(fs::exists(d / "sweep" / "sweep-speed.png"));
   }

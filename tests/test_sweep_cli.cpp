@@ -359,6 +359,37 @@ TEST(SweepReference, FreeHullBalanceSpeedIsWhereThrustMeetsLindqvistPlusOpenWate
   EXPECT_EQ(reference_resistance(p, a).balance_speed_mps, 0.0);
 }
 
+// The DEM balance estimate: with a measured resistance equal to Lindqvist's at the speed made,
+// the law R_DEM R_L(v) / R_L(v_made) is Lindqvist's own, so the estimate is his balance speed
+// (both bisections stop within 1e-6 m/s); with half of it, the thrust meets the scaled
+// resistance plus open water at the estimate (1e-4 of the thrust, as above) and the ship goes
+// faster. A kinematic hull or no measurement gives none.
+TEST(SweepReference, DemBalanceEstimateCarriesTheMeasuredResistanceByLindqvistsSpeedLaw) {
+  Params p;
+  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
+  p.ship.draft = 0.9;
+  p.ship.speed = 1.5;
+  p.ice.thickness = 0.2;
+  p.ship.motion = "free";
+  p.ship.thrust = 20e3;
+  const ReferenceAssumptions a;
+  const double v_lq = reference_resistance(p, a).balance_speed_mps;
+  Params at = p;
+  at.ship.speed = 0.8;  // the speed "made"
+  const double r_made = reference_resistance(at, a).lindqvist_N;
+  EXPECT_NEAR(dem_balance_speed(p, a, r_made, 0.8), v_lq, 4e-6);
+  const double v_half = dem_balance_speed(p, a, 0.5 * r_made, 0.8);
+  ASSERT_GT(v_half, v_lq);
+  at.ship.speed = v_half;
+  const HullBody b = make_hull_body(load_mesh(hull_path(p)), p);
+  EXPECT_NEAR(0.5 * r_made * reference_resistance(at, a).lindqvist_N / r_made +
+                  open_water_resistance(b.open_water, v_half),
+              20e3, 1e-4 * 20e3);
+  EXPECT_TRUE(std::isnan(dem_balance_speed(p, a, kNaN, 0.8)));
+  p.ship.motion = "kinematic";
+  EXPECT_TRUE(std::isnan(dem_balance_speed(p, a, r_made, 0.8)));
+}
+
 }  // namespace
 }  // namespace icedem::cli
 

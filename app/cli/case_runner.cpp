@@ -662,6 +662,47 @@ HullDims hull_dims(const Params& p) {
   return d;
 }
 
+namespace {
+
+// The free hull's balance with a resistance R(v): f(v) = T(v) - R_ow(v) - R(v) falls with v
+// (the thrust is constant, tabled or eta P / v, the resistances grow), so bisection finds its
+// one root in [0, 30] m/s; 0 when f(0) <= 0, NaN when there is none below 30 m/s or the body
+// is one the run itself refuses (SceneError, MeshError: the case's own run says why).
+template <class Resistance>
+double balance_speed(const Params& p, Resistance resistance) {
+  try {
+    const HullBody b = make_hull_body(load_mesh(hull_path(p)), p);
+    auto f = [&](double v) {
+      return thrust_at(b.thrust, v, 0) - open_water_resistance(b.open_water, v) - resistance(v);
+    };
+    double lo = 0, hi = 30;
+    if (f(lo) <= 0) return 0;
+    if (!(f(hi) < 0)) return kNaN;
+    while (hi - lo > 1e-6) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  } catch (const std::runtime_error&) {
+    return kNaN;
+  }
+}
+
+}  // namespace
+
+double dem_balance_speed(const Params& p, const ReferenceAssumptions& a, double dem_resistance_N,
+                         double speed_made_mps) {
+  if (p.ship.motion != "free" || !p.ship.thrust_schedule.empty() || !(dem_resistance_N > 0) ||
+      !(speed_made_mps > 0))
+    return kNaN;
+  Params q = p;
+  q.ship.motion = "kinematic";  // Lindqvist alone, without its own balance speed
+  auto lindqvist_at = [&](double v) {
+    q.ship.speed = v;
+    return reference_resistance(q, a).lindqvist_N;
+  };
+  const double at_made = lindqvist_at(speed_made_mps);
+  if (!(at_made > 0)) return kNaN;
+  return balance_speed(p, [&](double v) { return dem_resistance_N * lindqvist_at(v) / at_made; });
+}
+
 Reference reference_resistance(const Params& p, const ReferenceAssumptions& a) {
   Reference r;
   const HullDims d = hull_dims(p);
@@ -706,27 +747,11 @@ Reference reference_resistance(const Params& p, const ReferenceAssumptions& a) {
     ri.speed_m_s = std::abs(p.ship.speed);
     r.riska_N = analysis::riska(ri).total_N;
     r.ok = true;
-    // The free hull's balance with Lindqvist: f(v) = T(v) - R_ow(v) - R_L(v) falls with v (the
-    // thrust is constant, tabled or eta P / v, the resistances grow), so bisection finds its
-    // one root in [0, 30] m/s.
-    if (p.ship.motion == "free" && p.ship.thrust_schedule.empty()) try {
-        const HullBody b = make_hull_body(load_mesh(hull_path(p)), p);
-        auto f = [&](double v) {
-          li.speed_m_s = v;
-          return thrust_at(b.thrust, v, 0) - open_water_resistance(b.open_water, v) -
-                 analysis::lindqvist(li).total_N;
-        };
-        double lo = 0, hi = 30;
-        if (f(lo) <= 0) {
-          r.balance_speed_mps = 0;
-        } else if (f(hi) < 0) {
-          while (hi - lo > 1e-6) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-          r.balance_speed_mps = 0.5 * (lo + hi);
-        }
-      } catch (const std::runtime_error&) {
-        // A body the run itself refuses (SceneError, MeshError): no balance speed, and the
-        // case's own run says why.
-      }
+    if (p.ship.motion == "free" && p.ship.thrust_schedule.empty())
+      r.balance_speed_mps = balance_speed(p, [&](double v) {
+        li.speed_m_s = v;
+        return analysis::lindqvist(li).total_N;
+      });
   } catch (const std::invalid_argument& e) {
     r.error = e.what();
   }

@@ -190,6 +190,15 @@ struct Reference {
 // run.gravity), speed (ship.speed) and friction mu = wall.friction.
 Reference reference_resistance(const Params& p, const ReferenceAssumptions& a);
 
+// A free hull's balance speed on the DEM's own resistance (issue 16 item 4), for runs too short
+// to settle: the resistance the run measured, `dem_resistance_N` at the speed it made
+// (`speed_made_mps`, both over its steady stage), carried to other speeds by Lindqvist's speed
+// law, R(v) = R_DEM R_L(v) / R_L(v_made), and met with the thrust less open water: T(v) =
+// R(v) + R_ow(v) (m/s; 0 when the bollard thrust is below R at rest). NaN for a kinematic hull,
+// a thrust scheduled in time, or no measurement. An estimate: only R_DEM at v_made is measured.
+double dem_balance_speed(const Params& p, const ReferenceAssumptions& a, double dem_resistance_N,
+                         double speed_made_mps);
+
 // ---- convergence ---------------------------------------------------------------------
 
 struct Richardson {

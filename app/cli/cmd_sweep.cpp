@@ -167,6 +167,12 @@ int cmd_sweep(int argc, char** argv) {
       mu_note = fmt(params[k].wall.friction, 3);
     }
   }
+  // A free case's balance speed on its own measured resistance (an estimate: case_runner.h).
+  std::vector<double> dem_balance(cases.size(), kNaN);
+  for (size_t k = 0; k < cases.size(); ++k)
+    if (have_params[k] && res[k].summary.present && res[k].summary.complete)
+      dem_balance[k] = dem_balance_speed(params[k], ra, res[k].summary.mean_resistance,
+                                         res[k].summary.mean_speed);
   const std::string ice_note = lindqvist_ice_note(refs, ra);
   const std::string ice_legend = ice_note.substr(0, ice_note.find(" ("));  // without the source
 
@@ -195,7 +201,7 @@ int cmd_sweep(int argc, char** argv) {
   for (const char* name : analysis::kIceStateNames) csv << ",dem_" << name << "_N";
   csv << ",lindqvist_crush_bend_N,lindqvist_submersion_N,contact_mean_resistance_N,point,seed,"
          "lindqvist_crush_bend_speed_factor,lindqvist_submersion_speed_factor,mean_speed_mps,"
-         "lindqvist_balance_speed_mps,start_speed_mps\n";
+         "lindqvist_balance_speed_mps,start_speed_mps,dem_balance_speed_estimate_mps\n";
   int failed = 0;
   for (size_t k = 0; k < cases.size(); ++k) {
     const CaseOutcome& o = res[k];
@@ -223,7 +229,8 @@ int cmd_sweep(int argc, char** argv) {
         << cases[k].seed << "," << fmt(refs[k].lindqvist_crush_bend_factor, 6) << ","
         << fmt(refs[k].lindqvist_submersion_factor, 6) << "," << fmt(ok ? s.mean_speed : kNaN, 9)
         << "," << fmt(refs[k].balance_speed_mps, 9) << ","
-        << fmt(have_params[k] ? params[k].ship.speed : kNaN, 9) << "\n";
+        << fmt(have_params[k] ? params[k].ship.speed : kNaN, 9) << "," << fmt(dem_balance[k], 9)
+        << "\n";
   }
   try {
     write_file_atomic((fs::path(out) / "sweep.csv").string(), csv.str());
@@ -500,16 +507,23 @@ int cmd_sweep(int argc, char** argv) {
   bool have_speed_png = false;
   {
     const std::vector<size_t>& ks = groups.begin()->second;
-    Curve dem, lq;
+    Curve dem, lq, est;
     dem.name = "DEM: mean speed over the steady stage";
     lq.name = "Lindqvist: T(v) = R_Lindqvist(v) + R_ow(v)";
+    est.name = "DEM balance estimate: its resistance carried by Lindqvist's speed law";
+    est.color = rgb(44, 160, 44);
+    est.points = true;
+    est.thickness = 1.5f;
     dem.color = rgb(31, 119, 180);
     lq.color = rgb(214, 39, 40);
     dem.points = lq.points = true;
     dem.thickness = 2.5f, lq.thickness = 1.5f;
     bool any = false;
     for (size_t k : ks) {
-      dem.x.push_back(xval(k)), lq.x.push_back(xval(k));
+      dem.x.push_back(xval(k)), lq.x.push_back(xval(k)), est.x.push_back(xval(k));
+      double e = 0;  // the estimate over the point's runs (one, or its seeds')
+      for (size_t r : points[point_of[k]].runs) e += dem_balance[r];
+      est.y.push_back(e / static_cast<double>(points[point_of[k]].runs.size()));
       dem.y.push_back(points[point_of[k]].outcome.summary.mean_speed);
       lq.y.push_back(refs[k].balance_speed_mps);
       any = any || std::isfinite(lq.y.back());
@@ -520,7 +534,7 @@ int cmd_sweep(int argc, char** argv) {
     sc.x_label = ch.x_label;
     sc.y_label = "speed (m/s)";
     sc.y_include_zero = true;
-    sc.curves = {dem, lq};
+    sc.curves = {dem, lq, est};
     std::string serr;
     if (any && plots_available())
       have_speed_png =
@@ -653,7 +667,11 @@ int cmd_sweep(int argc, char** argv) {
        << "`, beside the speed where its thrust meets Lindqvist's resistance plus its open-water "
           "resistance\n(`lindqvist_balance_speed_mps`; 0: Lindqvist's resistance at rest is above "
           "the thrust). A case that has\nnot reached its own balance in its record shows where "
-          "it was going, not where it would settle.\n";
+          "it was going, not where it would settle.\nThe third curve "
+          "(`dem_balance_speed_estimate_mps`) is where the thrust would meet the DEM's own\n"
+          "resistance: the mean resistance the case measured at the speed it made, carried to "
+          "other speeds\nby Lindqvist's speed law, R(v) = R_DEM R_L(v) / R_L(v_made). Only "
+          "R_DEM at v_made is measured;\nthe rest is that law's.\n";
   try {
     write_file_atomic((fs::path(out) / "README.md").string(), md.str());
   } catch (const OutputError& e) {
