@@ -107,6 +107,14 @@ TEST(FreeHullRun, SweepGivesEachCaseItsSpeedBesideLindqvistsBalanceSpeed) {
               1 + 1.4 * v / std::sqrt(9.81 * 0.2), 1e-5);
   EXPECT_GT(c.rows[0][c.col("lindqvist_balance_speed_mps")],
             c.rows[1][c.col("lindqvist_balance_speed_mps")]);
+  // hull_loads.csv's window follows the travel the free hull made: its steps span the steady
+  // stage found from forces.csv's stem travel (interpolated between rows 0.02 s apart, to far
+  // below a step here), to a step at either end, and the record's last 0.01 s, which is in
+  // the hull loads but after forces.csv's last row (1.65 s is not a whole number of rows).
+  const double dt = j["dt"], steps = j["hull_load_steps"], t_end = j["t_end"];
+  const double t0 = j["steady_window"][0], t1 = j["steady_window"][1];
+  const test::Csv f = test::read_csv(d / "sweep" / "case-000" / "forces.csv");
+  EXPECT_NEAR(steps * dt, t1 - t0 + (t_end - f.rows.back()[f.col("t")]), 2 * dt);
   // The balance estimate on the case's own resistance (SweepReference.DemBalanceEstimate...).
   EXPECT_GT(c.rows[0][c.col("dem_balance_speed_estimate_mps")], 0);
   if (cli::plots_available()) {

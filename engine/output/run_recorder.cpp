@@ -75,6 +75,11 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
     : dir_(dir),
       stages_(plan_stages(sim)),
       watch_(analysis::energy_watch_floor(sim.params(), sim.particle_diameter())) {
+  if (sim.free_hull()) {
+    const analysis::StageInput in = stage_input(sim);
+    free_s0_ = stages_.steady_is_whole_hull ? in.hull_length_m : in.bow_length_m;
+    free_s1_ = in.ice_length_m - in.far_margin_m;
+  }
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
@@ -169,13 +174,22 @@ void RunRecorder::emit(const ForceRow& r, const Energy& e) {
 }
 
 void RunRecorder::track_hull_loads(Simulation& sim) {
-  if (!sim.params().ship.enabled || stages_.steady.empty || steady_done_) return;
-  const double t = sim.time();
-  if (!steady_started_ && t >= stages_.steady.t0_s) {
+  if (!sim.params().ship.enabled || steady_done_) return;
+  // A kinematic hull's window is its planned steady stage in time; a free hull's follows the
+  // travel it makes, since its speed is its own.
+  bool start = false, stop = false;
+  if (sim.free_hull()) {
+    const double s = sim.stem_travel_now();
+    start = s >= free_s0_, stop = s >= free_s1_;
+  } else {
+    if (stages_.steady.empty) return;
+    start = sim.time() >= stages_.steady.t0_s, stop = sim.time() >= stages_.steady.t1_s;
+  }
+  if (!steady_started_ && start) {
     sim.reset_triangle_stats();
     steady_started_ = true;
   }
-  if (steady_started_ && t >= stages_.steady.t1_s) {
+  if (steady_started_ && stop) {
     tri_sum_ = sim.triangle_pressure_sum();
     tri_peak_ = sim.triangle_pressure_peak();
     tri_steps_ = sim.triangle_stat_steps();

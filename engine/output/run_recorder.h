@@ -105,6 +105,9 @@ class RunRecorder {
   int checkpoints_ = 0;
   double checkpoint_seconds_ = 0, checkpoint_bytes_ = 0;
   bool steady_started_ = false, steady_done_ = false;
+  // A free hull's hull_loads.csv window in stem travel (m): from the planned steady stage's
+  // start (L_bow, or L_wl when the plan is the whole-hull stage) to the far margin.
+  double free_s0_ = 0, free_s1_ = 0;
   std::vector<double> tri_sum_, tri_peak_;  // Pa*steps and Pa over the steady stage
   long long tri_steps_ = 0;
   void check(FILE* f, const char* name);
