@@ -77,13 +77,19 @@ double key_number(const Params& p, const std::string& key) {
   }
 }
 
-render::PlotSpec force_plot(const gui::History& h, const bool show[4], double window) {
+// The live plots' common frame: against time, on the window's dark theme, from zero.
+render::PlotSpec time_plot(const char* title) {
   render::PlotSpec s;
-  s.title = "ice load on the hull (ship frame)";
+  s.title = title;
   s.x_label = "t (s)";
-  s.y_label = "kN";
   s.dark = true;
   s.y_include_zero = true;
+  return s;
+}
+
+render::PlotSpec force_plot(const gui::History& h, const bool show[4], double window) {
+  render::PlotSpec s = time_plot("ice load on the hull (ship frame)");
+  s.y_label = "kN";
   const char* names[4] = {"resistance", "fx", "fy", "fz"};
   const std::vector<double>* ys[4] = {&h.resistance, &h.fx, &h.fy, &h.fz};
   for (int k = 0; k < 4; ++k) {
@@ -100,12 +106,8 @@ render::PlotSpec force_plot(const gui::History& h, const bool show[4], double wi
 }
 
 render::PlotSpec broken_plot(const gui::History& h) {
-  render::PlotSpec s;
-  s.title = "bonds broken";
-  s.x_label = "t (s)";
-  s.dark = true;
+  render::PlotSpec s = time_plot("bonds broken");
   s.legend = false;
-  s.y_include_zero = true;
   render::PlotSeries se;
   se.x = h.t;
   se.y = h.broken;
@@ -116,11 +118,7 @@ render::PlotSpec broken_plot(const gui::History& h) {
 
 // A free hull's speed, heave and pitch, live (issue 16).
 render::PlotSpec motion_plot(const gui::History& h) {
-  render::PlotSpec s;
-  s.title = "free hull";
-  s.x_label = "t (s)";
-  s.dark = true;
-  s.y_include_zero = true;
+  render::PlotSpec s = time_plot("free hull");
   const char* names[3] = {"speed (m/s)", "heave (m)", "pitch (deg, + bow down)"};
   const std::vector<double>* ys[3] = {&h.speed, &h.heave, &h.pitch};
   const ImU32 colors[3] = {IM_COL32(90, 170, 255, 255), IM_COL32(120, 220, 120, 255),
