@@ -31,12 +31,15 @@ inline bool short_runs() {
 }
 
 // `--set`s that give tests/scenes/tiny-ship.toml a steady stage: a 9.5 m cover and 1.8 s.
-// Under ICEDEM_TEST_SHORT, on one layer of 0.4 m spheres instead of two of 0.2 m, at a
-// twentieth of the cost: the tests that use it check how seeds and cases fold into a table,
-// which the resolution does not change.
+// Under ICEDEM_TEST_SHORT, on one layer of 0.4 m spheres instead of two of 0.2 m, over 8 m of
+// width instead of 4 (a tenth of the cost): the tests that use it check how seeds and cases
+// fold into a table, which the resolution does not change. The width keeps the broken pieces
+// against the hull through the steady stage: on 4 m, one layer's pieces are pushed aside and
+// some seeds see no load there.
 inline std::string tiny_ship_with_steady_stage() {
   return short_runs()
              ? " --set ice.length=9.5 --set run.duration=1.8 --set ice.particle_diameter=0.4"
+               " --set ice.width=8"
              : " --set ice.length=9.5 --set run.duration=1.8";
 }
 
