@@ -318,9 +318,12 @@ int cmd_sweep(int argc, char** argv) {
   const VaryAxis& ax = axes[0];
   bool numeric = true;
   for (const auto& v : ax.values) numeric = numeric && std::isfinite(as_number(v));
+  // The scene's name, and the hull's, which a --set may have changed.
+  std::string scene_name = fs::path(ro.scene).stem().string();
+  if (have_params[0] && params[0].ship.enabled)
+    scene_name += ", hull " + fs::path(params[0].ship.hull).stem().string();
   Chart ch;
-  ch.title = "Ice resistance over the steady stage against " + ax.key + "  (" +
-             fs::path(ro.scene).stem().string() + ")";
+  ch.title = "Ice resistance over the steady stage against " + ax.key + "  (" + scene_name + ")";
   std::string unit;
   for (const auto& k : key_table())
     if (k.key == ax.key) unit = k.unit;
@@ -529,8 +532,7 @@ int cmd_sweep(int argc, char** argv) {
       any = any || std::isfinite(lq.y.back());
     }
     Chart sc;
-    sc.title = "Speed the free hull makes against " + ax.key + "  (" +
-               fs::path(ro.scene).stem().string() + ")";
+    sc.title = "Speed the free hull makes against " + ax.key + "  (" + scene_name + ")";
     sc.x_label = ch.x_label;
     sc.y_label = "speed (m/s)";
     sc.y_include_zero = true;
