@@ -10,7 +10,9 @@
 # determinism test) simulate less time, with the same assertions, and the virtual laboratory's
 # and calibration's longest tests run fewer cases (fewer layers, no random packing, which
 # takes 12 realisations) or, for the compressive-strength calibration, skip; so the pass fits
-# in CI. The normal build (scripts/test.sh) runs them all at full length.
+# in CI. The normal build (scripts/test.sh) runs them all at full length. The tests' own code is
+# built at -O1 and everything with line tables only (-g1), to keep the build short
+# (tests/CMakeLists.txt, CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DICEDEM_FRONTEND=ON -DICEDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
