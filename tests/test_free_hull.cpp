@@ -333,28 +333,39 @@ TEST(FreeHull, ConstantThrustInOpenWaterReachesTheSpeedWhereThrustIsTheResistanc
   EXPECT_NEAR(y, 0, 1e-9);  // the thrust is along the centre line: no sway
 }
 
-// With no ice and the thrust that holds ship.speed in open water (a free scene's default),
-// the free hull keeps the kinematic hull's path: the same position, upright and on course.
-// The forces balance to the equilibrium draft's bisection (1e-9 of the depth), so the paths
-// agree to micrometres over 60 s.
-TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
-  const TriMesh mesh = load_mesh(test::source("assets/hulls/small-icebreaker.obj"));
+// The 10 m test hull at 1.5 m/s in open water: one fixed sphere 500 m ahead (the engine needs
+// a particle), no bonds, contacts or boundary.
+struct OpenWaterHull {
+  TriMesh mesh = load_mesh(test::source("assets/hulls/small-icebreaker.obj"));
   Params p;
-  p.ship.draft = 0.9;
-  p.ship.speed = 1.5;
-  p.ship.start_gap = 500;
-  p.bond.enabled = false;
-  p.contact.enabled = false;
-  p.boundary.enabled = false;
-  p.run.dt = 2e-3;
-  auto make = [&](const char* motion) {
-    Params q = p;
-    q.ship.motion = motion;
+  explicit OpenWaterHull(double dt) {
+    p.ship.draft = 0.9;
+    p.ship.speed = 1.5;
+    p.ship.start_gap = 500;
+    p.bond.enabled = false;
+    p.contact.enabled = false;
+    p.boundary.enabled = false;
+    p.run.dt = dt;
+  }
+  Simulation make(const Params& q) const {
     Particles P;
     P.resize(1);
     set_sphere(P, 0, {0, 0, 0}, 1.0, 970);
     P.flags[0] |= kFixed;
     return Simulation(q, &mesh, std::move(P), Bonds{});
+  }
+};
+
+// With no ice and the thrust that holds ship.speed in open water (a free scene's default),
+// the free hull keeps the kinematic hull's path: the same position, upright and on course.
+// The forces balance to the equilibrium draft's bisection (1e-9 of the depth), so the paths
+// agree to micrometres over 60 s.
+TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
+  const OpenWaterHull w(2e-3);
+  auto make = [&](const char* motion) {
+    Params q = w.p;
+    q.ship.motion = motion;
+    return w.make(q);
   };
   Simulation kin = make("kinematic"), fre = make("free");
   EXPECT_GT(fre.hull_body()->thrust.thrust, 0);
@@ -379,29 +390,20 @@ TEST(FreeHull, WithoutIceTheHoldingThrustReproducesTheKinematicPath) {
 // the drift angle as the ship slows in the turn (its holding thrust is the straight course's)
 // and the heading's lag, which changes as the yaw drag the autopilot works against does.
 TEST(FreeHull, TurningCourseKeepsCentreOfGravityOnTheCircleOfTheTurnRadius) {
-  const TriMesh mesh = load_mesh(test::source("assets/hulls/small-icebreaker.obj"));
-  Params p;
-  p.ship.draft = 0.9;
-  p.ship.speed = 1.5;
-  p.ship.start_gap = 500;
-  p.ship.motion = "free";
-  p.bond.enabled = false;
-  p.contact.enabled = false;
-  p.boundary.enabled = false;
-  p.run.dt = 4e-3;
+  OpenWaterHull w(4e-3);
+  w.p.ship.motion = "free";
   for (const double radius : {40.0, -60.0}) {
-    p.ship.turn_radius = radius;
-    Particles P;
-    P.resize(1);
-    set_sphere(P, 0, {0, 0, 0}, 1.0, 970);
-    P.flags[0] |= kFixed;
-    Simulation sim(p, &mesh, std::move(P), Bonds{});
+    w.p.ship.turn_radius = radius;
+    Simulation sim = w.make(w.p);
     // Kasa's algebraic circle fit: x^2 + y^2 + D x + E y + F = 0 by least squares.
     double a[3][4] = {};
+    double path = 0;  // G's distance over ground, from its positions step by step
+    Vec3 last = sim.hull_body_state()->position;
     while (sim.time() < 150) {
       sim.step();
-      if (sim.time() < 60) continue;
       const Vec3 g = sim.hull_body_state()->position;
+      path += std::hypot(g.x - last.x, g.y - last.y), last = g;
+      if (sim.time() < 60) continue;
       const double row[4] = {g.x, g.y, 1, -(g.x * g.x + g.y * g.y)};
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 4; ++j) a[i][j] += row[i] * row[j];
@@ -422,8 +424,9 @@ TEST(FreeHull, TurningCourseKeepsCentreOfGravityOnTheCircleOfTheTurnRadius) {
     // Turning to port (R > 0), the centre lies to port (+y) of the start; to starboard, -y.
     EXPECT_GT(-E / 2 * radius, 0) << "R " << radius;
     EXPECT_GT(sim.ship_motion().speed, 0.5) << "R " << radius;
-    // The stages' travel on a turning course is the distance over ground.
-    EXPECT_GT(sim.stem_travel_now(), 0.9 * 1.0 * 150 - 500) << "R " << radius;
+    // The stages' travel on a turning course is the distance over ground past the ice edge:
+    // the chords of 37 500 steps against the arc the body integrates agree to far below 1e-6.
+    EXPECT_NEAR(sim.stem_travel_now() + 500, path, 1e-6 * path) << "R " << radius;
   }
 }
 

@@ -292,17 +292,23 @@ TEST(SweepReference, HullDimensionsComeFromTheMeshWaterline) {
   EXPECT_GT(r.riska_N, 0);
 }
 
+// The 10 m test hull at 1.5 m/s in ice of thickness h (m), for the reference's unit tests.
+Params small_hull_in_ice(double h) {
+  Params p;
+  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
+  p.ship.draft = 0.9;
+  p.ship.speed = 1.5;
+  p.ice.thickness = h;
+  return p;
+}
+
 // A case that gives the ice by its measured properties is compared with Lindqvist for that
 // ice: the reference must equal Lindqvist's formula evaluated at the case's sigma_f and E,
 // whatever the sweep's --sigma-f / --ice-modulus say. Lindqvist's bending term grows with
 // sigma_f and falls with E (through sqrt(E) in its characteristic length), so the stronger,
 // softer ice of this case must also give more than the flags' ice.
 TEST(SweepReference, LindqvistTakesTheCasesMeasuredIceOverTheFlags) {
-  Params p;
-  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
-  p.ship.draft = 0.9;
-  p.ship.speed = 1.5;
-  p.ice.thickness = 0.4;
+  Params p = small_hull_in_ice(0.4);
   ReferenceAssumptions flags;  // 0.5 MPa, 2 GPa
   const Reference assumed = reference_resistance(p, flags);
   ASSERT_TRUE(assumed.ok) << assumed.error;
@@ -333,11 +339,7 @@ TEST(SweepReference, LindqvistTakesTheCasesMeasuredIceOverTheFlags) {
 // thicker ice gives a lower speed; ice Lindqvist puts above the thrust even at rest gives 0; a
 // kinematic hull has none.
 TEST(SweepReference, FreeHullBalanceSpeedIsWhereThrustMeetsLindqvistPlusOpenWater) {
-  Params p;
-  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
-  p.ship.draft = 0.9;
-  p.ship.speed = 1.5;
-  p.ice.thickness = 0.2;
+  Params p = small_hull_in_ice(0.2);
   const ReferenceAssumptions a;
   EXPECT_TRUE(std::isnan(reference_resistance(p, a).balance_speed_mps));
   p.ship.motion = "free";
@@ -365,11 +367,7 @@ TEST(SweepReference, FreeHullBalanceSpeedIsWhereThrustMeetsLindqvistPlusOpenWate
 // resistance plus open water at the estimate (1e-4 of the thrust, as above) and the ship goes
 // faster. A kinematic hull or no measurement gives none.
 TEST(SweepReference, DemBalanceEstimateCarriesTheMeasuredResistanceByLindqvistsSpeedLaw) {
-  Params p;
-  p.ship.hull = test::source("assets/hulls/small-icebreaker.obj");
-  p.ship.draft = 0.9;
-  p.ship.speed = 1.5;
-  p.ice.thickness = 0.2;
+  Params p = small_hull_in_ice(0.2);
   p.ship.motion = "free";
   p.ship.thrust = 20e3;
   const ReferenceAssumptions a;
