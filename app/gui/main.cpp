@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -291,6 +292,9 @@ int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   auto frame_start = Clock::now(), t_first = Clock::now();
   double t_sim_first = 0;  // s, simulated time at the first frame drawn
+  // The first frame that saw the run at run.duration: the rate is measured up to it, so the
+  // frames drawn after the end do not dilute it.
+  std::optional<Clock::time_point> t_finished;
   while (!window->should_close()) {
     if (scripted) {
       window->poll();
@@ -655,6 +659,7 @@ int main(int argc, char** argv) {
 
     ++frame;
     if (have_snap && counted++ == 0) t_first = Clock::now(), t_sim_first = st.time;
+    if (st.finished && !t_finished) t_finished = Clock::now();
     const bool last = script.empty() ? scripted && counted >= frames : script_done;
     if (want_shot || (last && !shot_path.empty())) {
       std::vector<uint8_t> rgba;
@@ -670,13 +675,18 @@ int main(int argc, char** argv) {
       else
         message = err;
       if (last) {
-        const double wall = std::chrono::duration<double>(Clock::now() - t_first).count();
-        // The rate over the frames drawn: simulated time since the first frame over wall time.
+        const auto now = Clock::now();
+        const double wall = std::chrono::duration<double>(now - t_first).count();
+        // The rate over the frames drawn: simulated time since the first frame over the wall
+        // time until the run reached its end (or until now, if it did not).
+        const double wall_playing =
+            std::chrono::duration<double>(t_finished.value_or(now) - t_first).count();
         std::fprintf(stderr,
                      "icedem-gui: %d frames in %.2f s (%.1f ms a frame), simulated %.4f s "
-                     "(%.3fx real time); %s\n",
+                     "(%.3fx real time%s); %s\n",
                      counted, wall, 1e3 * wall / std::max(1, counted), st.time,
-                     (st.time - t_sim_first) / std::max(1e-9, wall), message.c_str());
+                     (st.time - t_sim_first) / std::max(1e-9, wall_playing),
+                     t_finished ? ", up to run.duration" : "", message.c_str());
       }
       if (last && message.rfind("saved", 0) != 0) return app::kExitFailed;
       if (!shot_request.empty() && message.rfind("saved", 0) != 0) script_failed = true;

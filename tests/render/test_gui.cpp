@@ -78,6 +78,37 @@ long long steps_of(const std::string& line) {
 }
 }  // namespace
 
+// The --frames summary gives the rate (simulated time over wall time) up to the frame that
+// saw the run reach run.duration, not over the idle frames after it: a scene of 20 steps
+// (2 ms) ends within the first frames of 120, so the rate over all 120 frames would be several
+// times lower than the rate up to the end, which is what scripts/bench-demos.sh reports.
+TEST(Gui, FramesSummaryGivesTheRateUpToTheEndOfTheRun) {
+  std::string out;
+  if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path gui = fs::path(ICEDEM_BINARY).parent_path() / "gui" / "icedem-gui";
+  if (!fs::exists(gui)) GTEST_SKIP() << gui << " is not built";
+  const fs::path shot = fs::temp_directory_path() / "icedem_gui_rate_test.png";
+  const std::string scene = std::string(ICEDEM_SOURCE_DIR) + "/assets/scenes/quick.toml";
+  ASSERT_EQ(test::run(kXvfb + gui.string() + " " + scene +
+                          " --size 320x240 --frames 120 --speed 1000 --threads 1 --set "
+                          "run.duration=0.002 --set run.output_interval=0.001 --screenshot " +
+                          shot.string(),
+                      &out),
+            0)
+      << out;
+  fs::remove(shot);
+  const auto at = out.find("icedem-gui: 120 frames in ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::string line = out.substr(at, out.find('\n', at) - at);
+  const double wall = number_after(line, "frames in ");
+  const double simulated = number_after(line, "simulated ");
+  const double rate = number_after(line, "s (");
+  EXPECT_NE(line.find("up to run.duration"), std::string::npos) << line;
+  EXPECT_GE(simulated, 0.002) << line;  // the window steps in batches, so it may pass the end
+  EXPECT_GT(rate, 2 * simulated / wall)
+      << "the rate is diluted by the frames after the end: " << line;
+}
+
 // Each log line shows the state when its action is taken. A window-side effect (view, colour,
 // pick, help, speed) shows in the next line; an effect the simulation thread carries out
 // (pause, step, rebuild, reset, scene) shows in the line after the `wait` that follows it.
