@@ -6,6 +6,7 @@ PACKAGES=(
   libeigen3-dev libassimp-dev libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
   xvfb xauth clang-format
+  time  # /usr/bin/time: peak memory in scripts/bench-memory.sh and the README
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
