@@ -13,21 +13,6 @@
 #include <vector>
 
 namespace icedem {
-namespace {
-
-// Turns a vector of the bond's old tangent plane with the bond over one step, by the small
-// rotation vector theta (rad): v + theta x v + (theta x (theta x v)) / 2, Rodrigues' formula
-// to second order in |theta|, then keeps it in the new plane (normal to the axis n). The
-// error per step is |theta|^3 / 6 of |v|, and the length changes by |theta|^4 / 8 of it: a
-// bond's rotation per step is below 1e-2 rad (the speed limit over the step), so both are
-// far below what the incremental law's own step error is (PhysicsEnergy tests).
-inline Vec3 turn(const Vec3& v, const Vec3& theta, const Vec3& n) {
-  const Vec3 tv = cross(theta, v);
-  const Vec3 r = v + tv + cross(theta, tv) * 0.5;
-  return r - n * dot(r, n);
-}
-
-}  // namespace
 
 double bond_energy(const Bonds& B, int b) {
   if (B.state[b] == kBroken) return 0;
@@ -104,8 +89,63 @@ void block_bonds(Bonds& B, int n) {
   }
 }
 
+namespace {
+
+// One chunk of up to kBondLanes bonds, lane by lane (structure of arrays), so that the
+// arithmetic of eq. [1]-[2] runs on kBondLanes bonds per instruction (AVX-512: 8 doubles,
+// AVX2: 4, the baseline: 2) while the state machine of the softening law, the sums and the
+// adds into the particles stay scalar and in bond order. Each lane does exactly the
+// operations, in exactly the order, that one bond did when the loop was scalar, and the
+// engine is compiled without fused multiply-adds: the results are bit for bit those of the
+// scalar loop, on any instruction set.
+struct alignas(64) BondLanes {
+  static constexpr int W = kBondLanes;
+  int32_t bond[W], pi[W], pj[W], type[W];
+  // Gathered: the ends' positions (m), velocities (m/s) and spins (rad/s); the bond's
+  // elastic shear force (N), twist and bending moments (N m); its type's constants.
+  double xi[W], yi[W], zi[W], xj[W], yj[W], zj[W];
+  double vxi[W], vyi[W], vzi[W], vxj[W], vyj[W], vzj[W];
+  double wxi[W], wyi[W], wzi[W], wxj[W], wyj[W], wzj[W];
+  double fsx[W], fsy[W], fsz[W], mn[W], msx[W], msy[W], msz[W];
+  double length0[W], frac_i[W], inv_area[W], r_over_i[W], r_over_j[W], kn_a[W], ks_a[W];
+  double kn_i[W], ks_j[W], cn[W], cs[W], h0[W], h1[W], h2[W], h3[W];
+  // Computed: the axis n, the arms li, lj (m), the relative velocity dv and spin dw at the
+  // bond centre, their normal and tangential parts, the normal force fn (N), the stress
+  // ratios of eq. [1] (rs) and [2] (rt), the undamaged elastic energy e0 (J).
+  double nx[W], ny[W], nz[W], li[W], lj[W];
+  double dvx[W], dvy[W], dvz[W], dvn[W], dvtx[W], dvty[W], dvtz[W];
+  double dwx[W], dwy[W], dwz[W];
+  double fn[W], rs[W], rt[W], ratio[W], e0[W];
+  // The softening law's verdict (scalar pass): the stiffness kept and the damper's factor.
+  double keep[W], damp[W];
+  // The forces (on i; -f on j), the two ends' torques, and the step's damping loss and work.
+  double fx[W], fy[W], fz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
+  double lost[W], power[W];
+};
+
+// Turns the vector (vx, vy, vz) of the bond's old tangent plane with the bond over one step,
+// by the small rotation vector (tx, ty, tz) (rad): v + theta x v + (theta x (theta x v)) / 2,
+// Rodrigues' formula to second order in |theta|, then keeps it in the new plane (normal to
+// the axis n); the result in (ox, oy, oz). The error per step is |theta|^3 / 6 of |v|, and the
+// length changes by |theta|^4 / 8 of it: a bond's rotation per step is below 1e-2 rad (the
+// speed limit over the step), so both are far below what the incremental law's own step
+// error is (PhysicsEnergy tests). A macro of scalars, so the lane loop stays one loop body.
+#define ICEDEM_TURN(vx, vy, vz, tx, ty, tz, nx_, ny_, nz_, ox, oy, oz)                      \
+  do {                                                                                      \
+    const double tvx = ty * vz - tz * vy, tvy = tz * vx - tx * vz, tvz = tx * vy - ty * vx; \
+    const double rx = (vx + tvx) + (ty * tvz - tz * tvy) * 0.5;                             \
+    const double ry = (vy + tvy) + (tz * tvx - tx * tvz) * 0.5;                             \
+    const double rz = (vz + tvz) + (tx * tvy - ty * tvx) * 0.5;                             \
+    const double rn = rx * nx_ + ry * ny_ + rz * nz_;                                       \
+    ox = rx - nx_ * rn, oy = ry - ny_ * rn, oz = rz - nz_ * rn;                             \
+  } while (0)
+
+}  // namespace
+
 ICEDEM_HOT_LOOP
-BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t) {
+BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
+                           int lanes) {
+  if (lanes < 1 || lanes > kBondLanes) lanes = kBondLanes;
   const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);
   const double inv_sigma = bp.strength > 0 ? 1.0 / bp.strength : INFINITY;
@@ -113,116 +153,223 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
   const BondType* types = B.types.data();
   double dissipated = 0, work = 0, stored = 0;
   int broke = 0;
-  // A cover of equal spheres has one bond type: its constants are then a private copy that
-  // stays in registers, instead of a lookup (and reloads after every store) per bond.
+  // A cover of equal spheres has one bond type: its constants then fill the lanes once.
   const bool one_type = B.types.size() == 1;
-  BondType T0 = B.types.empty() ? BondType{} : B.types[0];
-#pragma omp parallel reduction(+ : dissipated, work, stored, broke) firstprivate(T0)
-  for (int parity = 0; parity < 2; ++parity) {
-    // One bond, whose type's constants are T.
-    auto bond = [&](int b, const BondType& T) __attribute__((always_inline)) {
-      const int i = B.i[b], j = B.j[b];
-      const Vec3 d = P.pos[j] - P.pos[i];
-      const double L = std::sqrt(norm2(d)), inv_l = 1 / L;
-      const Vec3 n = d * inv_l;                     // unit axis from i to j
-      const double li = L * T.frac_i, lj = L - li;  // from i and from j to the bond centre
-      // The bond's turn over the step: the axis turns by n x (v_j - v_i) dt / L (the ends'
-      // transverse motion; first order, as the increments themselves are), and the pair
-      // spins about it by the mean of the ends' spins. A pair that turns rigidly thus
-      // carries its shear force and bending moment with it, and they do no spurious work.
-      const Vec3 dvc = P.vel[j] - P.vel[i];
-      const Vec3 theta =
-          cross(n, dvc) * (dt * inv_l) + n * (0.5 * dot(P.omega[i] + P.omega[j], n) * dt);
-      // Relative velocity of j's side of the bond against i's side, at the bond centre
-      // (arms li n from i and -lj n from j): dvc + w_j x (-lj n) - w_i x (li n).
-      const Vec3 dv = dvc + cross(n, P.omega[j] * lj + P.omega[i] * li);
-      const double dvn = dot(dv, n);
-      const Vec3 dvt = dv - n * dvn;
-      const Vec3 dw = P.omega[j] - P.omega[i];
-      const double dwn = dot(dw, n);
-      const Vec3 dwt = dw - n * dwn;
-
-      // Elastic forces on particle i, tension positive. The normal force is the summed
-      // increment k_n A dUn, taken exactly as k_n A (L - L0) so it does not drift.
-      const double fn = T.kn_a * (L - T.length0);
-      const Vec3 fs = turn(B.fs[b], theta, n) + dvt * (T.ks_a * dt);  // dFs = k_s A dUs
-      const double mn = B.mn[b] + T.ks_j * dwn * dt;                  // dMn = k_s J dtheta_n
-      const Vec3 ms = turn(B.ms[b], theta, n) + dwt * (T.kn_i * dt);  // dMs = k_n I dtheta_s
-      B.fs[b] = fs;
-      B.mn[b] = mn;
-      B.ms[b] = ms;
-
-      // Largest stresses in the bond section: seed eq. [1] (tension positive) and eq. [2].
-      const double sigma = fn * T.inv_area + std::sqrt(norm2(ms)) * T.r_over_i;
-      const double tau = std::sqrt(norm2(fs)) * T.inv_area + std::abs(mn) * T.r_over_j;
-      const double rs = sigma * inv_sigma, rt = tau * inv_tau;
-      const double ratio = std::max(rs, rt);
-      B.ratio[b] = static_cast<float>(ratio);
-
-      // Softening (Fig. 1b): past the strength the bond unloads along k2 until delta_max.
-      const double d_old = B.damage[b];
-      double dmg = d_old;
-      // Undamaged elastic energy, kept every step: a stiff, brittle bond can cross the whole
-      // softening branch within one step, and its release is then booked from the last one.
-      const double e0 = fn * fn * T.half_inv[0] + norm2(fs) * T.half_inv[1] +
-                        mn * mn * T.half_inv[2] + norm2(ms) * T.half_inv[3];
-      if (ratio >= 1) {
-        if (ratio > B.kappa[b]) B.kappa[b] = ratio;
-        dmg = std::max(d_old, bond_damage(B.kappa[b], mu));
-        // Energy released by the damage increment: (d' - d) times the undamaged energy, taken
-        // at the middle of the step (trapezoid), as the velocity-Verlet kicks apply the force.
-        const double e_prev = B.energy0[b] >= 0 ? B.energy0[b] : e0;
-        if (dmg > d_old) dissipated += (dmg - d_old) * 0.5 * (e0 + e_prev);
+#pragma omp parallel reduction(+ : dissipated, work, stored, broke)
+  {
+    BondLanes c;
+    constexpr int W = BondLanes::W;
+    if (one_type) {
+      const BondType& T = types[0];
+      for (int l = 0; l < W; ++l) {
+        c.length0[l] = T.length0, c.frac_i[l] = T.frac_i, c.inv_area[l] = T.inv_area;
+        c.r_over_i[l] = T.r_over_i, c.r_over_j[l] = T.r_over_j, c.kn_a[l] = T.kn_a;
+        c.ks_a[l] = T.ks_a, c.kn_i[l] = T.kn_i, c.ks_j[l] = T.ks_j, c.cn[l] = T.cn;
+        c.cs[l] = T.cs, c.h0[l] = T.half_inv[0], c.h1[l] = T.half_inv[1];
+        c.h2[l] = T.half_inv[2], c.h3[l] = T.half_inv[3];
       }
-      B.energy0[b] = e0;
-      if (dmg >= 1.0) {
-        B.state[b] = kBroken;
-        B.damage[b] = 1.0f;
-        B.break_time[b] = t;
-        B.break_mode[b] = rs >= rt ? kTensile : kShear;
-        ++broke;
-        return;
+    }
+    // The chunk's `count` bonds (lanes past it repeat the first, and their results are not
+    // used): gather, compute, decide, then add in bond order.
+    auto run_chunk = [&](int count) __attribute__((always_inline)) {
+      for (int l = 0; l < W; ++l) {
+        const int b = c.bond[l < count ? l : 0];
+        c.bond[l] = b, c.pi[l] = B.i[b], c.pj[l] = B.j[b];
+        if (!one_type) c.type[l] = static_cast<int32_t>(B.type[b]);
       }
-      double keep = 1, damp = 1;
-      if (dmg > 0) {
-        B.damage[b] = static_cast<float>(dmg);
-        B.state[b] = kSoftening;
-        keep = 1.0 - dmg;
-        damp = std::sqrt(keep);  // the damper follows the softened stiffness
+      // The gathers, one vector instruction a field where the CPU has them (AVX2, AVX-512).
+      const Vec3 *pos = P.pos.data(), *vel = P.vel.data(), *omega = P.omega.data();
+      const Vec3 *bfs = B.fs.data(), *bms = B.ms.data();
+      const double* bmn = B.mn.data();
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const int i = c.pi[l], j = c.pj[l], b = c.bond[l];
+        c.xi[l] = pos[i].x, c.yi[l] = pos[i].y, c.zi[l] = pos[i].z;
+        c.xj[l] = pos[j].x, c.yj[l] = pos[j].y, c.zj[l] = pos[j].z;
+        c.vxi[l] = vel[i].x, c.vyi[l] = vel[i].y, c.vzi[l] = vel[i].z;
+        c.vxj[l] = vel[j].x, c.vyj[l] = vel[j].y, c.vzj[l] = vel[j].z;
+        c.wxi[l] = omega[i].x, c.wyi[l] = omega[i].y, c.wzi[l] = omega[i].z;
+        c.wxj[l] = omega[j].x, c.wyj[l] = omega[j].y, c.wzj[l] = omega[j].z;
+        c.fsx[l] = bfs[b].x, c.fsy[l] = bfs[b].y, c.fsz[l] = bfs[b].z, c.mn[l] = bmn[b];
+        c.msx[l] = bms[b].x, c.msy[l] = bms[b].y, c.msz[l] = bms[b].z;
       }
-      stored += keep * e0;
-      // Viscous damping of the bond's relative motion (critical ratio bp.damping).
-      const double cn = T.cn * damp, cs = T.cs * damp;
-      const Vec3 fdamp = n * (cn * dvn) + dvt * cs;
-      dissipated += (cn * dvn * dvn + cs * norm2(dvt)) * dt;
-
-      const Vec3 f = (n * fn + fs) * keep + fdamp;  // on i; -f on j
-      const Vec3 m = (n * mn + ms) * keep;          // moment on i; -m on j
-      // Their power on the two spheres: -(f . dv + m . dw), for the energy ledger.
-      work -= (dot(f, dv) + dot(m, dw)) * dt;
-      // No bond of another block running now touches i or j: plain adds, no race.
-      // The arms li n and -lj n are along the axis: the two ends' torques of f share n x f.
-      const Vec3 nf = cross(n, f);
-      P.force[i] += f;
-      P.torque[i] += nf * li + m;
-      P.force[j] -= f;
-      P.torque[j] += nf * lj - m;
+      if (!one_type) {  // otherwise the lanes hold the one type's constants already
+#pragma omp simd
+        for (int l = 0; l < W; ++l) {
+          const BondType& T = types[c.type[l]];
+          c.length0[l] = T.length0, c.frac_i[l] = T.frac_i, c.inv_area[l] = T.inv_area;
+          c.r_over_i[l] = T.r_over_i, c.r_over_j[l] = T.r_over_j, c.kn_a[l] = T.kn_a;
+          c.ks_a[l] = T.ks_a, c.kn_i[l] = T.kn_i, c.ks_j[l] = T.ks_j, c.cn[l] = T.cn;
+          c.cs[l] = T.cs, c.h0[l] = T.half_inv[0], c.h1[l] = T.half_inv[1];
+          c.h2[l] = T.half_inv[2], c.h3[l] = T.half_inv[3];
+        }
+      }
+      // The bond's geometry, its turn over the step, the elastic increments and the
+      // stresses of eq. [1]-[2], lane by lane.
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const double dx = c.xj[l] - c.xi[l], dy = c.yj[l] - c.yi[l], dz = c.zj[l] - c.zi[l];
+        const double L = std::sqrt(dx * dx + dy * dy + dz * dz), inv_l = 1 / L;
+        const double nx = dx * inv_l, ny = dy * inv_l, nz = dz * inv_l;  // axis, i to j
+        const double li = L * c.frac_i[l], lj = L - li;  // from i and from j to the centre
+        // The bond's turn over the step: the axis turns by n x (v_j - v_i) dt / L (the ends'
+        // transverse motion; first order, as the increments themselves are), and the pair
+        // spins about it by the mean of the ends' spins. A pair that turns rigidly thus
+        // carries its shear force and bending moment with it, and they do no spurious work.
+        const double dvcx = c.vxj[l] - c.vxi[l], dvcy = c.vyj[l] - c.vyi[l],
+                     dvcz = c.vzj[l] - c.vzi[l];
+        const double s1 = dt * inv_l;
+        const double wsx = c.wxi[l] + c.wxj[l], wsy = c.wyi[l] + c.wyj[l],
+                     wsz = c.wzi[l] + c.wzj[l];
+        const double s2 = 0.5 * (wsx * nx + wsy * ny + wsz * nz) * dt;
+        const double thx = (ny * dvcz - nz * dvcy) * s1 + nx * s2;
+        const double thy = (nz * dvcx - nx * dvcz) * s1 + ny * s2;
+        const double thz = (nx * dvcy - ny * dvcx) * s1 + nz * s2;
+        // Relative velocity of j's side against i's at the bond centre:
+        // dvc + n x (w_j lj + w_i li).
+        const double ax = c.wxj[l] * lj + c.wxi[l] * li, ay = c.wyj[l] * lj + c.wyi[l] * li,
+                     az = c.wzj[l] * lj + c.wzi[l] * li;
+        const double dvx = dvcx + (ny * az - nz * ay), dvy = dvcy + (nz * ax - nx * az),
+                     dvz = dvcz + (nx * ay - ny * ax);
+        const double dvn = dvx * nx + dvy * ny + dvz * nz;
+        const double dvtx = dvx - nx * dvn, dvty = dvy - ny * dvn, dvtz = dvz - nz * dvn;
+        const double dwx = c.wxj[l] - c.wxi[l], dwy = c.wyj[l] - c.wyi[l],
+                     dwz = c.wzj[l] - c.wzi[l];
+        const double dwn = dwx * nx + dwy * ny + dwz * nz;
+        const double dwtx = dwx - nx * dwn, dwty = dwy - ny * dwn, dwtz = dwz - nz * dwn;
+        // Elastic forces on i, tension positive. The normal force is the summed increment
+        // k_n A dUn, taken exactly as k_n A (L - L0) so it does not drift; dFs = k_s A dUs,
+        // dMn = k_s J dtheta_n, dMs = k_n I dtheta_s, the old ones turned with the bond.
+        const double fn = c.kn_a[l] * (L - c.length0[l]);
+        double fsx, fsy, fsz, msx, msy, msz;
+        ICEDEM_TURN(c.fsx[l], c.fsy[l], c.fsz[l], thx, thy, thz, nx, ny, nz, fsx, fsy, fsz);
+        const double ks_dt = c.ks_a[l] * dt;
+        fsx = fsx + dvtx * ks_dt, fsy = fsy + dvty * ks_dt, fsz = fsz + dvtz * ks_dt;
+        const double mn = c.mn[l] + c.ks_j[l] * dwn * dt;
+        ICEDEM_TURN(c.msx[l], c.msy[l], c.msz[l], thx, thy, thz, nx, ny, nz, msx, msy, msz);
+        const double kn_dt = c.kn_i[l] * dt;
+        msx = msx + dwtx * kn_dt, msy = msy + dwty * kn_dt, msz = msz + dwtz * kn_dt;
+        // Largest stresses in the bond section: seed eq. [1] (tension positive) and eq. [2].
+        const double fs2 = fsx * fsx + fsy * fsy + fsz * fsz;
+        const double ms2 = msx * msx + msy * msy + msz * msz;
+        const double sigma = fn * c.inv_area[l] + std::sqrt(ms2) * c.r_over_i[l];
+        const double tau = std::sqrt(fs2) * c.inv_area[l] + std::abs(mn) * c.r_over_j[l];
+        const double rs = sigma * inv_sigma, rt = tau * inv_tau;
+        c.ratio[l] = rs < rt ? rt : rs;  // std::max(rs, rt)
+        c.rs[l] = rs, c.rt[l] = rt;
+        c.e0[l] = fn * fn * c.h0[l] + fs2 * c.h1[l] + mn * mn * c.h2[l] + ms2 * c.h3[l];
+        c.nx[l] = nx, c.ny[l] = ny, c.nz[l] = nz, c.li[l] = li, c.lj[l] = lj;
+        c.dvx[l] = dvx, c.dvy[l] = dvy, c.dvz[l] = dvz, c.dvn[l] = dvn;
+        c.dvtx[l] = dvtx, c.dvty[l] = dvty, c.dvtz[l] = dvtz;
+        c.dwx[l] = dwx, c.dwy[l] = dwy, c.dwz[l] = dwz;
+        c.fn[l] = fn;
+        c.fsx[l] = fsx, c.fsy[l] = fsy, c.fsz[l] = fsz, c.mn[l] = mn;
+        c.msx[l] = msx, c.msy[l] = msy, c.msz[l] = msz;
+      }
+      // Softening (Fig. 1b), bond by bond: past the strength the bond unloads along k2 until
+      // delta_max. The energy released by a damage increment is (d' - d) times the undamaged
+      // energy at the middle of the step (trapezoid), as the velocity-Verlet kicks apply the
+      // force; the undamaged energy is kept every step, because a stiff, brittle bond can
+      // cross the whole softening branch within one step.
+      double released[W];
+      bool gone[W];
+      for (int l = 0; l < count; ++l) {
+        const int b = c.bond[l];
+        B.fs[b] = {c.fsx[l], c.fsy[l], c.fsz[l]};
+        B.mn[b] = c.mn[l];
+        B.ms[b] = {c.msx[l], c.msy[l], c.msz[l]};
+        B.ratio[b] = static_cast<float>(c.ratio[l]);
+        const double d_old = B.damage[b];
+        double dmg = d_old;
+        released[l] = -1;
+        if (c.ratio[l] >= 1) {
+          if (c.ratio[l] > B.kappa[b]) B.kappa[b] = c.ratio[l];
+          dmg = std::max(d_old, bond_damage(B.kappa[b], mu));
+          const double e_prev = B.energy0[b] >= 0 ? B.energy0[b] : c.e0[l];
+          if (dmg > d_old) released[l] = (dmg - d_old) * 0.5 * (c.e0[l] + e_prev);
+        }
+        B.energy0[b] = c.e0[l];
+        gone[l] = dmg >= 1.0;
+        if (gone[l]) {
+          B.state[b] = kBroken;
+          B.damage[b] = 1.0f;
+          B.break_time[b] = t;
+          B.break_mode[b] = c.rs[l] >= c.rt[l] ? kTensile : kShear;
+          c.keep[l] = 0, c.damp[l] = 0;
+          continue;
+        }
+        double keep = 1, damp = 1;
+        if (dmg > 0) {
+          B.damage[b] = static_cast<float>(dmg);
+          B.state[b] = kSoftening;
+          keep = 1.0 - dmg;
+          damp = std::sqrt(keep);  // the damper follows the softened stiffness
+        }
+        c.keep[l] = keep, c.damp[l] = damp;
+      }
+      for (int l = count; l < W; ++l) c.keep[l] = 1, c.damp[l] = 1;
+        // Viscous damping of the relative motion (critical ratio bp.damping), the forces and
+        // moments, their power on the two spheres -(f . dv + m . dw), and each end's torque:
+        // the arms li n and -lj n are along the axis, so both share n x f.
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const double keep = c.keep[l];
+        const double cn = c.cn[l] * c.damp[l], cs = c.cs[l] * c.damp[l];
+        const double nx = c.nx[l], ny = c.ny[l], nz = c.nz[l], dvn = c.dvn[l];
+        const double dvtx = c.dvtx[l], dvty = c.dvty[l], dvtz = c.dvtz[l];
+        const double fdx = nx * (cn * dvn) + dvtx * cs, fdy = ny * (cn * dvn) + dvty * cs,
+                     fdz = nz * (cn * dvn) + dvtz * cs;
+        c.lost[l] = (cn * dvn * dvn + cs * (dvtx * dvtx + dvty * dvty + dvtz * dvtz)) * dt;
+        const double fn = c.fn[l], mn = c.mn[l];
+        const double fx = (nx * fn + c.fsx[l]) * keep + fdx, fy = (ny * fn + c.fsy[l]) * keep + fdy,
+                     fz = (nz * fn + c.fsz[l]) * keep + fdz;
+        const double mx = (nx * mn + c.msx[l]) * keep, my = (ny * mn + c.msy[l]) * keep,
+                     mz = (nz * mn + c.msz[l]) * keep;
+        c.power[l] = ((fx * c.dvx[l] + fy * c.dvy[l] + fz * c.dvz[l]) +
+                      (mx * c.dwx[l] + my * c.dwy[l] + mz * c.dwz[l])) *
+                     dt;
+        const double nfx = ny * fz - nz * fy, nfy = nz * fx - nx * fz, nfz = nx * fy - ny * fx;
+        const double li = c.li[l], lj = c.lj[l];
+        c.fx[l] = fx, c.fy[l] = fy, c.fz[l] = fz;
+        c.tix[l] = nfx * li + mx, c.tiy[l] = nfy * li + my, c.tiz[l] = nfz * li + mz;
+        c.tjx[l] = nfx * lj - mx, c.tjy[l] = nfy * lj - my, c.tjz[l] = nfz * lj - mz;
+      }
+      // The sums and the adds into the particles, in bond order. No bond of another block
+      // running now touches i or j: plain adds, no race.
+      for (int l = 0; l < count; ++l) {
+        if (released[l] >= 0) dissipated += released[l];
+        if (gone[l]) {
+          ++broke;
+          continue;
+        }
+        stored += c.keep[l] * c.e0[l];
+        dissipated += c.lost[l];
+        work -= c.power[l];
+        const int i = c.pi[l], j = c.pj[l];
+        const Vec3 f{c.fx[l], c.fy[l], c.fz[l]};
+        P.force[i] += f;
+        P.torque[i] += Vec3{c.tix[l], c.tiy[l], c.tiz[l]};
+        P.force[j] -= f;
+        P.torque[j] += Vec3{c.tjx[l], c.tjy[l], c.tjz[l]};
+      }
     };
-      // Even blocks, then odd ones; the loop's closing barrier ends the first half before the
-      // second touches the particles they share.
+    for (int parity = 0; parity < 2; ++parity) {
+      // Even blocks, then odd ones; the loop's closing barrier ends the first half before
+      // the second touches the particles they share.
 #pragma omp for schedule(static)
-    for (int k = parity; k < blocks; k += 2) {
-      const int b0 = B.block_start[k], b1 = B.block_start[k + 1];
-      if (one_type) {
-        for (int b = b0; b < b1; ++b)
-          if (B.state[b] != kBroken) bond(b, T0);
-      } else {
-        for (int b = b0; b < b1; ++b)
-          if (B.state[b] != kBroken) bond(b, types[B.type[b]]);
+      for (int k = parity; k < blocks; k += 2) {
+        int count = 0;
+        for (int b = B.block_start[k]; b < B.block_start[k + 1]; ++b) {
+          if (B.state[b] == kBroken) continue;
+          c.bond[count++] = b;
+          if (count == lanes) run_chunk(count), count = 0;
+        }
+        if (count > 0) run_chunk(count);
       }
     }
   }
   return {dissipated, work, stored, broke};
 }
+#undef ICEDEM_TURN
 
 }  // namespace icedem

@@ -19,7 +19,12 @@ struct BondStepResult {
 // get state kBroken and break_time = t. The bonds must be in blocks (block_bonds); the loop
 // is thread-parallel over blocks, and each particle receives its bonds' forces in the same
 // order whatever the number of threads.
-BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t);
+// The arithmetic runs on kBondLanes bonds at a time (lane by lane, one vector instruction for
+// all of them); `lanes` < kBondLanes fills only that many lanes of each chunk (1: one bond at
+// a time, the results being bit for bit the same: tests).
+constexpr int kBondLanes = 8;
+BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
+                           int lanes = kBondLanes);
 
 // Puts every bond's lower particle first (i < j), sorts the bonds by i (every per-bond
 // array; stable, so a lattice's bonds keep their order) and cuts them into blocks of
