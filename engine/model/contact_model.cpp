@@ -6,86 +6,167 @@
 
 namespace icedem {
 
+namespace {
+
+// One chunk of up to kContactLanes pairs, lane by lane (structure of arrays): the arithmetic
+// of eq. [3]-[6] runs on all of them per vector instruction, and the energy sums stay scalar,
+// in pair order, so that each thread adds exactly what the scalar loop added, in its order.
+// Each lane does the scalar loop's operations in the same order, and the engine has no fused
+// multiply-adds: the results are bit for bit those of one pair at a time, on any CPU.
+struct alignas(64) ContactLanes {
+  static constexpr int W = kContactLanes;
+  int32_t pair[W];
+  // Gathered: the two spheres' positions (m), velocities (m/s), spins (rad/s), radii (m) and
+  // masses (kg), and the pair's tangential spring x_s (m).
+  double xi[W], yi[W], zi[W], xj[W], yj[W], zj[W];
+  double vxi[W], vyi[W], vzi[W], vxj[W], vyj[W], vzj[W];
+  double wxi[W], wyi[W], wzi[W], wxj[W], wyj[W], wzj[W];
+  double ri[W], rj[W], mi[W], mj[W], sx[W], sy[W], sz[W];
+  // Computed: the spring after the step; the force on i (N) and n x f_t (N); the step's
+  // normal and tangential losses, stored energy and work (J).
+  double fx[W], fy[W], fz[W], lx[W], ly[W], lz[W];
+  double lost_n[W], lost_t[W], elastic[W], power[W];
+};
+
+}  // namespace
+
 ICEDEM_HOT_LOOP
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt) {
+                                 double dt, int lanes) {
+  if (lanes < 1 || lanes > kContactLanes) lanes = kContactLanes;
   const int np = L.size();
   const double zeta = damping_ratio(cp.restitution);
   const double kn = cp.kn, ks = cp.ks_ratio * cp.kn;
+  const double ks_ratio = cp.ks_ratio, friction = cp.friction;
+  const bool clamp = cp.clamp_normal;
   double dissipated = 0, elastic = 0, work = 0;
   int active = 0;
 #pragma omp parallel reduction(+ : dissipated, elastic, work, active)
   {
-    // The damping coefficient of the last pair's masses: a cover of equal spheres needs its
-    // division and square root once per thread, not once per contact.
-    double last_mi = -1, last_mj = -1, last_cn = 0;
+    ContactLanes c;
+    constexpr int W = ContactLanes::W;
+    const Vec3 *pos = P.pos.data(), *vel = P.vel.data(), *omega = P.omega.data();
+    const double *radius = P.radius.data(), *mass = P.mass.data();
+    const int32_t *pi = L.i.data(), *pj = L.j.data();
+    const Vec3* shear = L.shear.data();
+    // The chunk's `count` pairs (lanes past it repeat the first; their results are unused).
+    auto run_chunk = [&](int count) __attribute__((always_inline)) {
+      for (int l = count; l < W; ++l) c.pair[l] = c.pair[0];
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const int q = c.pair[l], i = pi[q], j = pj[q];
+        c.xi[l] = pos[i].x, c.yi[l] = pos[i].y, c.zi[l] = pos[i].z;
+        c.xj[l] = pos[j].x, c.yj[l] = pos[j].y, c.zj[l] = pos[j].z;
+        c.vxi[l] = vel[i].x, c.vyi[l] = vel[i].y, c.vzi[l] = vel[i].z;
+        c.vxj[l] = vel[j].x, c.vyj[l] = vel[j].y, c.vzj[l] = vel[j].z;
+        c.wxi[l] = omega[i].x, c.wyi[l] = omega[i].y, c.wzi[l] = omega[i].z;
+        c.wxj[l] = omega[j].x, c.wyj[l] = omega[j].y, c.wzj[l] = omega[j].z;
+        c.ri[l] = radius[i], c.rj[l] = radius[j], c.mi[l] = mass[i], c.mj[l] = mass[j];
+        c.sx[l] = shear[q].x, c.sy[l] = shear[q].y, c.sz[l] = shear[q].z;
+      }
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const double dx = c.xj[l] - c.xi[l], dy = c.yj[l] - c.yi[l], dz = c.zj[l] - c.zi[l];
+        const double dist2 = dx * dx + dy * dy + dz * dz;
+        const double ri = c.ri[l], rj = c.rj[l], rsum = ri + rj;
+        const double dist = std::sqrt(dist2);
+        const double nx = dx / dist, ny = dy / dist, nz = dz / dist;  // from i to j
+        const double overlap = rsum - dist;                           // x_n > 0
+        // Relative velocity of j's surface against i's at the contact point:
+        // (v_j + w_j x (-rj n)) - (v_i + w_i x (ri n)).
+        const double ajx = nx * -rj, ajy = ny * -rj, ajz = nz * -rj;
+        const double aix = nx * ri, aiy = ny * ri, aiz = nz * ri;
+        const double vx = (c.vxj[l] + (c.wyj[l] * ajz - c.wzj[l] * ajy)) -
+                          (c.vxi[l] + (c.wyi[l] * aiz - c.wzi[l] * aiy));
+        const double vy = (c.vyj[l] + (c.wzj[l] * ajx - c.wxj[l] * ajz)) -
+                          (c.vyi[l] + (c.wzi[l] * aix - c.wxi[l] * aiz));
+        const double vz = (c.vzj[l] + (c.wxj[l] * ajy - c.wyj[l] * ajx)) -
+                          (c.vzi[l] + (c.wxi[l] * aiy - c.wyi[l] * aix));
+        const double vn = vx * nx + vy * ny + vz * nz;  // < 0 while approaching
+        const double vtx = vx - nx * vn, vty = vy - ny * vn, vtz = vz - nz * vn;
+        const double mi = c.mi[l], mj = c.mj[l];
+        const double m_eff = mi * mj / (mi + mj);
+        const double cn = 2 * zeta * std::sqrt(m_eff * kn);  // eq. [5] with the effective mass
+        const double cs = ks_ratio * cn;                     // C_s = 0.5 C_n
+        // Normal force on j, eq. [3]: K_n x_n - C_n dx_n/dt (dx_n/dt = -vn).
+        double fn = kn * overlap - cn * vn;
+        if (clamp && fn < 0) fn = 0;
+        c.lost_n[l] = cn * vn * vn * dt;
+        // Tangential spring, turned into the current tangent plane, eq. [4].
+        double sx = c.sx[l], sy = c.sy[l], sz = c.sz[l];
+        const double xl2 = sx * sx + sy * sy + sz * sz;
+        const double sn = sx * nx + sy * ny + sz * nz;
+        const double tx = sx - nx * sn, ty = sy - ny * sn, tz = sz - nz * sn;
+        const double tl2 = tx * tx + ty * ty + tz * tz;
+        const double scale = std::sqrt(xl2 / tl2);
+        if (xl2 > 0) {
+          sx = tl2 > 0 ? tx * scale : 0;
+          sy = tl2 > 0 ? ty * scale : 0;
+          sz = tl2 > 0 ? tz * scale : 0;
+        }
+        const double stored_before = 0.5 * ks * (sx * sx + sy * sy + sz * sz);
+        sx += vtx * dt, sy += vty * dt, sz += vtz * dt;
+        double ftx = sx * ks + vtx * cs, fty = sy * ks + vty * cs, ftz = sz * ks + vtz * cs;
+        const double cap = friction * std::abs(fn);
+        // Compared squared: a sticking contact, the common case in a cover, needs no root.
+        const double ftl2 = ftx * ftx + fty * fty + ftz * ftz;
+        const double vt2 = vtx * vtx + vty * vty + vtz * vtz;
+        if (ftl2 > cap * cap) {
+          // Sliding: the force is mu |F_n| and the spring keeps only what it can hold. The
+          // energy lost is the work of the force on the relative motion less what the spring
+          // gained (the damper can turn the force away from the spring, so the slip length
+          // alone is not it).
+          const double ftl = std::sqrt(ftl2);
+          const double ux = ftx / ftl, uy = fty / ftl, uz = ftz / ftl;
+          ftx = ux * cap, fty = uy * cap, ftz = uz * cap;
+          const double hold = cap / ks;
+          sx = ux * hold, sy = uy * hold, sz = uz * hold;
+          c.lost_t[l] = (ftx * vtx + fty * vty + ftz * vtz) * dt -
+                        (0.5 * ks * (sx * sx + sy * sy + sz * sz) - stored_before);
+        } else {
+          c.lost_t[l] = cs * vt2 * dt;
+        }
+        c.sx[l] = sx, c.sy[l] = sy, c.sz[l] = sz;
+        c.elastic[l] = 0.5 * kn * overlap * overlap + 0.5 * ks * (sx * sx + sy * sy + sz * sz);
+        const double fx = nx * -fn + ftx, fy = ny * -fn + fty, fz = nz * -fn + ftz;  // on i
+        c.fx[l] = fx, c.fy[l] = fy, c.fz[l] = fz;
+        c.power[l] = (fx * vx + fy * vy + fz * vz) * dt;  // on both spheres, torques included
+        // The torques on i, ri n x ft, and on j, (-rj n) x (-ft), are each sphere's radius
+        // times n x ft: the gather multiplies by it.
+        c.lx[l] = ny * ftz - nz * fty, c.ly[l] = nz * ftx - nx * ftz, c.lz[l] = nx * fty - ny * ftx;
+      }
+      // The pairs' results and the sums, in pair order.
+      for (int l = 0; l < count; ++l) {
+        const int q = c.pair[l];
+        ++active;
+        dissipated += c.lost_n[l];
+        dissipated += c.lost_t[l];
+        L.shear[q] = {c.sx[l], c.sy[l], c.sz[l]};
+        elastic += c.elastic[l];
+        L.f_on_i[q] = {c.fx[l], c.fy[l], c.fz[l]};
+        work -= c.power[l];
+        L.lever_torque[q] = {c.lx[l], c.ly[l], c.lz[l]};
+      }
+    };
+    // Each thread takes its pairs in order (a static schedule gives it one run of them), in
+    // chunks; the last, short chunk after the loop.
+    int count = 0;
 #pragma omp for schedule(static)
-    for (int p = 0; p < np; ++p) {
-      const int i = L.i[p], j = L.j[p];
-      const Vec3 d = P.pos[j] - P.pos[i];
-      const double dist2 = norm2(d);
-      const double ri = P.radius[i], rj = P.radius[j], rsum = ri + rj;
+    for (int q = 0; q < np; ++q) {
+      // Most listed pairs are apart (within the skin only): they are settled here, and only
+      // the touching ones go into the lanes.
+      const int i = pi[q], j = pj[q];
+      const Vec3 d = pos[j] - pos[i];
+      const double dist2 = norm2(d), rsum = radius[i] + radius[j];
       if (dist2 >= rsum * rsum || dist2 == 0) {
-        L.shear[p] = Vec3{};
-        L.f_on_i[p] = L.lever_torque[p] = Vec3{};
+        L.shear[q] = Vec3{};
+        L.f_on_i[q] = L.lever_torque[q] = Vec3{};
         continue;
       }
-      ++active;
-      const double dist = std::sqrt(dist2);
-      const Vec3 n = d / dist;             // from i to j
-      const double overlap = rsum - dist;  // x_n > 0
-      // Relative velocity of j's surface against i's at the contact point.
-      const Vec3 v =
-          (P.vel[j] + cross(P.omega[j], n * -rj)) - (P.vel[i] + cross(P.omega[i], n * ri));
-      const double vn = dot(v, n);  // < 0 while approaching
-      const Vec3 vt = v - n * vn;
-      const double mi = P.mass[i], mj = P.mass[j];
-      if (mi != last_mi || mj != last_mj) {
-        const double m_eff = mi * mj / (mi + mj);
-        last_cn = 2 * zeta * std::sqrt(m_eff * kn);  // eq. [5] with the effective mass
-        last_mi = mi, last_mj = mj;
-      }
-      const double cn = last_cn;
-      const double cs = cp.ks_ratio * cn;  // C_s = 0.5 C_n
-      // Normal force on j, eq. [3]: K_n x_n - C_n dx_n/dt (dx_n/dt = -vn).
-      double fn = kn * overlap - cn * vn;
-      if (cp.clamp_normal && fn < 0) fn = 0;
-      dissipated += cn * vn * vn * dt;
-      // Tangential spring, turned into the current tangent plane, eq. [4].
-      Vec3 xs = L.shear[p];
-      const double xl2 = norm2(xs);
-      if (xl2 > 0) {
-        Vec3 t = xs - n * dot(xs, n);
-        const double tl2 = norm2(t);
-        xs = tl2 > 0 ? t * std::sqrt(xl2 / tl2) : Vec3{};
-      }
-      const double stored_before = 0.5 * ks * norm2(xs);
-      xs += vt * dt;
-      Vec3 ft = xs * ks + vt * cs;  // on i, along j's motion relative to i
-      const double cap = cp.friction * std::abs(fn);
-      // Compared squared: a sticking contact, the common case in a cover, needs no root.
-      const double ftl2 = norm2(ft);
-      if (ftl2 > cap * cap) {
-        const double ftl = std::sqrt(ftl2);
-        // Sliding: the force is mu |F_n| and the spring keeps only what it can hold. The energy
-        // lost is the work of the force on the relative motion less what the spring gained
-        // (the damper can turn the force away from the spring, so the slip length alone is not it).
-        const Vec3 dir = ft / ftl;
-        ft = dir * cap;
-        xs = dir * (cap / ks);
-        dissipated += dot(ft, vt) * dt - (0.5 * ks * norm2(xs) - stored_before);
-      } else {
-        dissipated += cs * norm2(vt) * dt;
-      }
-      L.shear[p] = xs;
-      elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(xs);
-      const Vec3 f = n * -fn + ft;  // on i
-      L.f_on_i[p] = f;
-      work -= dot(f, v) * dt;  // power on both spheres, torques included: -f . v
-      // The torques on i, cross(ri n, ft), and on j, cross(-rj n, -ft), are each sphere's
-      // radius times n x ft: the gather multiplies by it.
-      L.lever_torque[p] = cross(n, ft);
+      c.pair[count++] = q;
+      if (count == lanes) run_chunk(count), count = 0;
     }
+    if (count > 0) run_chunk(count);
   }
   return {dissipated, elastic, work, active};
 }

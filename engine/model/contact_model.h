@@ -24,7 +24,10 @@ struct ContactStepResult {
 // As in Potyondy & Cundall's bonded-particle model, the contact acts in parallel with a
 // bond: bonded neighbours that overlap push apart as any other pair, so when a bond
 // breaks under compression no contact force appears out of nothing. Thread-parallel.
+// The arithmetic runs on kContactLanes pairs at a time; `lanes` < kContactLanes fills only that
+// many lanes of each chunk (1: one pair at a time, with bit for bit the same results: tests).
+constexpr int kContactLanes = 8;
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt);
+                                 double dt, int lanes = kContactLanes);
 
 }  // namespace icedem
