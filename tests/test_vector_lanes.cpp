@@ -31,6 +31,11 @@ struct BondRun {
   std::vector<BondStepResult> results;
 };
 
+// Whether two doubles have the same bits.
+bool same_double(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -69,12 +74,10 @@ BondRun run_bonds(const std::string& packing, int lanes, int steps) {
 void expect_identical(const BondRun& a, const BondRun& b, const std::string& what) {
   ASSERT_EQ(a.results.size(), b.results.size());
   for (size_t s = 0; s < a.results.size(); ++s) {
-    EXPECT_EQ(std::memcmp(&a.results[s].dissipated, &b.results[s].dissipated, sizeof(double)), 0)
+    EXPECT_TRUE(same_double(a.results[s].dissipated, b.results[s].dissipated))
         << what << ", step " << s;
-    EXPECT_EQ(std::memcmp(&a.results[s].work, &b.results[s].work, sizeof(double)), 0)
-        << what << ", step " << s;
-    EXPECT_EQ(std::memcmp(&a.results[s].stored, &b.results[s].stored, sizeof(double)), 0)
-        << what << ", step " << s;
+    EXPECT_TRUE(same_double(a.results[s].work, b.results[s].work)) << what << ", step " << s;
+    EXPECT_TRUE(same_double(a.results[s].stored, b.results[s].stored)) << what << ", step " << s;
     EXPECT_EQ(a.results[s].broke, b.results[s].broke) << what << ", step " << s;
   }
   EXPECT_TRUE(same_bits(a.P.force, b.P.force)) << what;
@@ -177,14 +180,11 @@ TEST(ContactLanes, AnyChunkWidthGivesBitIdenticalForcesSpringsAndSums) {
           std::to_string(lanes) + " lanes against 1, clamp " + std::to_string(clamp);
       ASSERT_EQ(one.results.size(), other.results.size());
       for (size_t s = 0; s < one.results.size(); ++s) {
-        EXPECT_EQ(
-            std::memcmp(&one.results[s].dissipated, &other.results[s].dissipated, sizeof(double)),
-            0)
+        EXPECT_TRUE(same_double(one.results[s].dissipated, other.results[s].dissipated))
             << what << ", step " << s;
-        EXPECT_EQ(std::memcmp(&one.results[s].elastic, &other.results[s].elastic, sizeof(double)),
-                  0)
+        EXPECT_TRUE(same_double(one.results[s].elastic, other.results[s].elastic))
             << what << ", step " << s;
-        EXPECT_EQ(std::memcmp(&one.results[s].work, &other.results[s].work, sizeof(double)), 0)
+        EXPECT_TRUE(same_double(one.results[s].work, other.results[s].work))
             << what << ", step " << s;
         EXPECT_EQ(one.results[s].active, other.results[s].active) << what << ", step " << s;
       }

@@ -1,6 +1,7 @@
 #include "model/bond_model.h"
 
 #include "core/hot_loop.h"
+#include "model/end_lanes.h"
 
 #include <algorithm>
 #include <array>
@@ -100,12 +101,10 @@ namespace {
 // scalar loop, on any instruction set.
 struct alignas(64) BondLanes {
   static constexpr int W = kBondLanes;
-  int32_t bond[W], pi[W], pj[W], type[W];
-  // Gathered: the ends' positions (m), velocities (m/s) and spins (rad/s); the bond's
-  // elastic shear force (N), twist and bending moments (N m); its type's constants.
-  double xi[W], yi[W], zi[W], xj[W], yj[W], zj[W];
-  double vxi[W], vyi[W], vzi[W], vxj[W], vyj[W], vzj[W];
-  double wxi[W], wyi[W], wzi[W], wxj[W], wyj[W], wzj[W];
+  int32_t bond[W], type[W];
+  // Gathered: the ends' positions, velocities and spins; the bond's elastic shear force (N),
+  // twist and bending moments (N m); its type's constants.
+  EndLanes<W> e;
   double fsx[W], fsy[W], fsz[W], mn[W], msx[W], msy[W], msz[W];
   double length0[W], frac_i[W], inv_area[W], r_over_i[W], r_over_j[W], kn_a[W], ks_a[W];
   double kn_i[W], ks_j[W], cn[W], cs[W], h0[W], h1[W], h2[W], h3[W];
@@ -174,22 +173,16 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
     auto run_chunk = [&](int count) __attribute__((always_inline)) {
       for (int l = 0; l < W; ++l) {
         const int b = c.bond[l < count ? l : 0];
-        c.bond[l] = b, c.pi[l] = B.i[b], c.pj[l] = B.j[b];
+        c.bond[l] = b, c.e.i[l] = B.i[b], c.e.j[l] = B.j[b];
         if (!one_type) c.type[l] = static_cast<int32_t>(B.type[b]);
       }
       // The gathers, one vector instruction a field where the CPU has them (AVX2, AVX-512).
-      const Vec3 *pos = P.pos.data(), *vel = P.vel.data(), *omega = P.omega.data();
+      gather_ends(c.e, P.pos.data(), P.vel.data(), P.omega.data());
       const Vec3 *bfs = B.fs.data(), *bms = B.ms.data();
       const double* bmn = B.mn.data();
 #pragma omp simd
       for (int l = 0; l < W; ++l) {
-        const int i = c.pi[l], j = c.pj[l], b = c.bond[l];
-        c.xi[l] = pos[i].x, c.yi[l] = pos[i].y, c.zi[l] = pos[i].z;
-        c.xj[l] = pos[j].x, c.yj[l] = pos[j].y, c.zj[l] = pos[j].z;
-        c.vxi[l] = vel[i].x, c.vyi[l] = vel[i].y, c.vzi[l] = vel[i].z;
-        c.vxj[l] = vel[j].x, c.vyj[l] = vel[j].y, c.vzj[l] = vel[j].z;
-        c.wxi[l] = omega[i].x, c.wyi[l] = omega[i].y, c.wzi[l] = omega[i].z;
-        c.wxj[l] = omega[j].x, c.wyj[l] = omega[j].y, c.wzj[l] = omega[j].z;
+        const int b = c.bond[l];
         c.fsx[l] = bfs[b].x, c.fsy[l] = bfs[b].y, c.fsz[l] = bfs[b].z, c.mn[l] = bmn[b];
         c.msx[l] = bms[b].x, c.msy[l] = bms[b].y, c.msz[l] = bms[b].z;
       }
@@ -208,7 +201,8 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
       // stresses of eq. [1]-[2], lane by lane.
 #pragma omp simd
       for (int l = 0; l < W; ++l) {
-        const double dx = c.xj[l] - c.xi[l], dy = c.yj[l] - c.yi[l], dz = c.zj[l] - c.zi[l];
+        const double dx = c.e.xj[l] - c.e.xi[l], dy = c.e.yj[l] - c.e.yi[l],
+                     dz = c.e.zj[l] - c.e.zi[l];
         const double L = std::sqrt(dx * dx + dy * dy + dz * dz), inv_l = 1 / L;
         const double nx = dx * inv_l, ny = dy * inv_l, nz = dz * inv_l;  // axis, i to j
         const double li = L * c.frac_i[l], lj = L - li;  // from i and from j to the centre
@@ -216,25 +210,25 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         // transverse motion; first order, as the increments themselves are), and the pair
         // spins about it by the mean of the ends' spins. A pair that turns rigidly thus
         // carries its shear force and bending moment with it, and they do no spurious work.
-        const double dvcx = c.vxj[l] - c.vxi[l], dvcy = c.vyj[l] - c.vyi[l],
-                     dvcz = c.vzj[l] - c.vzi[l];
+        const double dvcx = c.e.vxj[l] - c.e.vxi[l], dvcy = c.e.vyj[l] - c.e.vyi[l],
+                     dvcz = c.e.vzj[l] - c.e.vzi[l];
         const double s1 = dt * inv_l;
-        const double wsx = c.wxi[l] + c.wxj[l], wsy = c.wyi[l] + c.wyj[l],
-                     wsz = c.wzi[l] + c.wzj[l];
+        const double wsx = c.e.wxi[l] + c.e.wxj[l], wsy = c.e.wyi[l] + c.e.wyj[l],
+                     wsz = c.e.wzi[l] + c.e.wzj[l];
         const double s2 = 0.5 * (wsx * nx + wsy * ny + wsz * nz) * dt;
         const double thx = (ny * dvcz - nz * dvcy) * s1 + nx * s2;
         const double thy = (nz * dvcx - nx * dvcz) * s1 + ny * s2;
         const double thz = (nx * dvcy - ny * dvcx) * s1 + nz * s2;
         // Relative velocity of j's side against i's at the bond centre:
         // dvc + n x (w_j lj + w_i li).
-        const double ax = c.wxj[l] * lj + c.wxi[l] * li, ay = c.wyj[l] * lj + c.wyi[l] * li,
-                     az = c.wzj[l] * lj + c.wzi[l] * li;
+        const double ax = c.e.wxj[l] * lj + c.e.wxi[l] * li, ay = c.e.wyj[l] * lj + c.e.wyi[l] * li,
+                     az = c.e.wzj[l] * lj + c.e.wzi[l] * li;
         const double dvx = dvcx + (ny * az - nz * ay), dvy = dvcy + (nz * ax - nx * az),
                      dvz = dvcz + (nx * ay - ny * ax);
         const double dvn = dvx * nx + dvy * ny + dvz * nz;
         const double dvtx = dvx - nx * dvn, dvty = dvy - ny * dvn, dvtz = dvz - nz * dvn;
-        const double dwx = c.wxj[l] - c.wxi[l], dwy = c.wyj[l] - c.wyi[l],
-                     dwz = c.wzj[l] - c.wzi[l];
+        const double dwx = c.e.wxj[l] - c.e.wxi[l], dwy = c.e.wyj[l] - c.e.wyi[l],
+                     dwz = c.e.wzj[l] - c.e.wzi[l];
         const double dwn = dwx * nx + dwy * ny + dwz * nz;
         const double dwtx = dwx - nx * dwn, dwty = dwy - ny * dwn, dwtz = dwz - nz * dwn;
         // Elastic forces on i, tension positive. The normal force is the summed increment
@@ -345,7 +339,7 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         stored += c.keep[l] * c.e0[l];
         dissipated += c.lost[l];
         work -= c.power[l];
-        const int i = c.pi[l], j = c.pj[l];
+        const int i = c.e.i[l], j = c.e.j[l];
         const Vec3 f{c.fx[l], c.fy[l], c.fz[l]};
         P.force[i] += f;
         P.torque[i] += Vec3{c.tix[l], c.tiy[l], c.tiz[l]};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/hot_loop.h"
+#include "model/end_lanes.h"
 
 namespace icedem {
 
@@ -16,11 +17,9 @@ namespace {
 struct alignas(64) ContactLanes {
   static constexpr int W = kContactLanes;
   int32_t pair[W];
-  // Gathered: the two spheres' positions (m), velocities (m/s), spins (rad/s), radii (m) and
-  // masses (kg), and the pair's tangential spring x_s (m).
-  double xi[W], yi[W], zi[W], xj[W], yj[W], zj[W];
-  double vxi[W], vyi[W], vzi[W], vxj[W], vyj[W], vzj[W];
-  double wxi[W], wyi[W], wzi[W], wxj[W], wyj[W], wzj[W];
+  // Gathered: the two spheres' positions, velocities and spins, their radii (m) and masses
+  // (kg), and the pair's tangential spring x_s (m).
+  EndLanes<W> e;
   double ri[W], rj[W], mi[W], mj[W], sx[W], sy[W], sz[W];
   // Computed: the spring after the step; the force on i (N) and n x f_t (N); the step's
   // normal and tangential losses, stored energy and work (J).
@@ -53,20 +52,18 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     auto run_chunk = [&](int count) __attribute__((always_inline)) {
       for (int l = count; l < W; ++l) c.pair[l] = c.pair[0];
 #pragma omp simd
+      for (int l = 0; l < W; ++l) c.e.i[l] = pi[c.pair[l]], c.e.j[l] = pj[c.pair[l]];
+      gather_ends(c.e, pos, vel, omega);
+#pragma omp simd
       for (int l = 0; l < W; ++l) {
-        const int q = c.pair[l], i = pi[q], j = pj[q];
-        c.xi[l] = pos[i].x, c.yi[l] = pos[i].y, c.zi[l] = pos[i].z;
-        c.xj[l] = pos[j].x, c.yj[l] = pos[j].y, c.zj[l] = pos[j].z;
-        c.vxi[l] = vel[i].x, c.vyi[l] = vel[i].y, c.vzi[l] = vel[i].z;
-        c.vxj[l] = vel[j].x, c.vyj[l] = vel[j].y, c.vzj[l] = vel[j].z;
-        c.wxi[l] = omega[i].x, c.wyi[l] = omega[i].y, c.wzi[l] = omega[i].z;
-        c.wxj[l] = omega[j].x, c.wyj[l] = omega[j].y, c.wzj[l] = omega[j].z;
+        const int q = c.pair[l], i = c.e.i[l], j = c.e.j[l];
         c.ri[l] = radius[i], c.rj[l] = radius[j], c.mi[l] = mass[i], c.mj[l] = mass[j];
         c.sx[l] = shear[q].x, c.sy[l] = shear[q].y, c.sz[l] = shear[q].z;
       }
 #pragma omp simd
       for (int l = 0; l < W; ++l) {
-        const double dx = c.xj[l] - c.xi[l], dy = c.yj[l] - c.yi[l], dz = c.zj[l] - c.zi[l];
+        const double dx = c.e.xj[l] - c.e.xi[l], dy = c.e.yj[l] - c.e.yi[l],
+                     dz = c.e.zj[l] - c.e.zi[l];
         const double dist2 = dx * dx + dy * dy + dz * dz;
         const double ri = c.ri[l], rj = c.rj[l], rsum = ri + rj;
         const double dist = std::sqrt(dist2);
@@ -76,12 +73,12 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
         // (v_j + w_j x (-rj n)) - (v_i + w_i x (ri n)).
         const double ajx = nx * -rj, ajy = ny * -rj, ajz = nz * -rj;
         const double aix = nx * ri, aiy = ny * ri, aiz = nz * ri;
-        const double vx = (c.vxj[l] + (c.wyj[l] * ajz - c.wzj[l] * ajy)) -
-                          (c.vxi[l] + (c.wyi[l] * aiz - c.wzi[l] * aiy));
-        const double vy = (c.vyj[l] + (c.wzj[l] * ajx - c.wxj[l] * ajz)) -
-                          (c.vyi[l] + (c.wzi[l] * aix - c.wxi[l] * aiz));
-        const double vz = (c.vzj[l] + (c.wxj[l] * ajy - c.wyj[l] * ajx)) -
-                          (c.vzi[l] + (c.wxi[l] * aiy - c.wyi[l] * aix));
+        const double vx = (c.e.vxj[l] + (c.e.wyj[l] * ajz - c.e.wzj[l] * ajy)) -
+                          (c.e.vxi[l] + (c.e.wyi[l] * aiz - c.e.wzi[l] * aiy));
+        const double vy = (c.e.vyj[l] + (c.e.wzj[l] * ajx - c.e.wxj[l] * ajz)) -
+                          (c.e.vyi[l] + (c.e.wzi[l] * aix - c.e.wxi[l] * aiz));
+        const double vz = (c.e.vzj[l] + (c.e.wxj[l] * ajy - c.e.wyj[l] * ajx)) -
+                          (c.e.vzi[l] + (c.e.wxi[l] * aiy - c.e.wyi[l] * aix));
         const double vn = vx * nx + vy * ny + vz * nz;  // < 0 while approaching
         const double vtx = vx - nx * vn, vty = vy - ny * vn, vtz = vz - nz * vn;
         const double mi = c.mi[l], mj = c.mj[l];
