@@ -1,9 +1,10 @@
 // The three-point bending demonstration (issue 3): a floating ice beam pressed at mid-span by
 // a descending cylinder (ship.heave_speed) breaks where beam theory puts the largest moment,
 // under the load, and from the bottom, where bending puts the tension. The test runs the
-// shipped scene as it is (528 spheres, about a second on 2 threads since issue 15 item 5 sized
-// it for the window): a 30 m x 1.8 m beam of 0.9 m ice in two layers of 0.45 m spheres, longer
-// than pi / beta = 25 m of Hetenyi's floating beam, the cylinder's axis at x = 15 m.
+// shipped scene, unchanged but for stopping at t = 1 s of its 2 s (528 spheres, under a second
+// on one thread since issue 15 item 5 sized it for the window): a 30 m x 1.8 m beam of 0.9 m
+// ice in two layers of 0.45 m spheres, longer than pi / beta = 25 m of Hetenyi's floating
+// beam, the cylinder's axis at x = 15 m.
 #include <gtest/gtest.h>
 
 #include <algorithm>
