@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -294,7 +293,8 @@ int main(int argc, char** argv) {
   double t_sim_first = 0;  // s, simulated time at the first frame drawn
   // The first frame that saw the run at run.duration: the rate is measured up to it, so the
   // frames drawn after the end do not dilute it.
-  std::optional<Clock::time_point> t_finished;
+  Clock::time_point t_finished = Clock::now();
+  bool seen_finished = false;
   while (!window->should_close()) {
     if (scripted) {
       window->poll();
@@ -659,7 +659,8 @@ int main(int argc, char** argv) {
 
     ++frame;
     if (have_snap && counted++ == 0) t_first = Clock::now(), t_sim_first = st.time;
-    if (st.finished && !t_finished) t_finished = Clock::now();
+    if (st.finished && !seen_finished) t_finished = Clock::now();
+    seen_finished = st.finished;  // a reset or a rebuild starts the run again
     const bool last = script.empty() ? scripted && counted >= frames : script_done;
     if (want_shot || (last && !shot_path.empty())) {
       std::vector<uint8_t> rgba;
@@ -680,13 +681,13 @@ int main(int argc, char** argv) {
         // The rate over the frames drawn: simulated time since the first frame over the wall
         // time until the run reached its end (or until now, if it did not).
         const double wall_playing =
-            std::chrono::duration<double>(t_finished.value_or(now) - t_first).count();
+            std::chrono::duration<double>((seen_finished ? t_finished : now) - t_first).count();
         std::fprintf(stderr,
                      "icedem-gui: %d frames in %.2f s (%.1f ms a frame), simulated %.4f s "
                      "(%.3fx real time%s); %s\n",
                      counted, wall, 1e3 * wall / std::max(1, counted), st.time,
                      (st.time - t_sim_first) / std::max(1e-9, wall_playing),
-                     t_finished ? ", up to run.duration" : "", message.c_str());
+                     seen_finished ? ", up to run.duration" : "", message.c_str());
       }
       if (last && message.rfind("saved", 0) != 0) return app::kExitFailed;
       if (!shot_request.empty() && message.rfind("saved", 0) != 0) script_failed = true;

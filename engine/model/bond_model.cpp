@@ -93,7 +93,7 @@ void block_bonds(Bonds& B, int n) {
 namespace {
 
 // One chunk of up to kBondLanes bonds, lane by lane (structure of arrays), so that the
-// arithmetic of eq. [1]-[2] runs on kBondLanes bonds per instruction (AVX-512: 8 doubles,
+// arithmetic of eq. [1]-[2] runs on several bonds per instruction (AVX-512: up to 8 doubles,
 // AVX2: 4, the baseline: 2) while the state machine of the softening law, the sums and the
 // adds into the particles stay scalar and in bond order. Each lane does exactly the
 // operations, in exactly the order, that one bond did when the loop was scalar, and the

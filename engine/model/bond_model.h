@@ -19,9 +19,9 @@ struct BondStepResult {
 // get state kBroken and break_time = t. The bonds must be in blocks (block_bonds); the loop
 // is thread-parallel over blocks, and each particle receives its bonds' forces in the same
 // order whatever the number of threads.
-// The arithmetic runs on kBondLanes bonds at a time (lane by lane, one vector instruction for
-// all of them); `lanes` < kBondLanes fills only that many lanes of each chunk (1: one bond at
-// a time, the results being bit for bit the same: tests).
+// The arithmetic runs on chunks of kBondLanes bonds (lane by lane, in vector instructions of
+// 2 to 8 lanes by the CPU); `lanes` < kBondLanes fills only that many lanes of each chunk (1: one
+// bond at a time, the results being bit for bit the same: tests).
 constexpr int kBondLanes = 8;
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
                            int lanes = kBondLanes);
