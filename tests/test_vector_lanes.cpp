@@ -65,7 +65,7 @@ BondRun run_bonds(const std::string& packing, int lanes, int steps) {
   const double dt = 1e-4;
   for (int s = 0; s < steps; ++s) {
     for (int i = 0; i < n; ++i) r.P.force[i] = {}, r.P.torque[i] = {};
-    r.results.push_back(bond_forces(r.P, r.B, p.bond, dt, s * dt, lanes));
+    r.results.push_back(bond_forces(r.P, r.B, p.bond, dt, s * dt, nullptr, lanes));
     for (int i = 0; i < n; ++i) r.P.pos[i] += r.P.vel[i] * dt;
   }
   return r;
@@ -148,7 +148,7 @@ ContactRun run_contacts(int lanes, int steps, bool clamp) {
   const double dt = 2e-4;
   for (int s = 0; s < steps; ++s) {
     if (s == 0 || pair_list_stale(r.P, r.L)) build_pair_list(r.P, r.L, grid);
-    r.results.push_back(contact_forces(r.P, r.L, cp, dt, lanes));
+    r.results.push_back(contact_forces(r.P, r.L, cp, dt, nullptr, lanes));
     for (int i = 0; i < n; ++i) r.P.pos[i] += r.P.vel[i] * dt;
   }
   return r;

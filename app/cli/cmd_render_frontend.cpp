@@ -101,7 +101,8 @@ int cmd_render(int argc, char** argv) {
   args.option("view", "NAME", "overview", "camera: " + render::view_names_joined());
   args.option("until", "T", "run.duration", "simulated time to stop at (s)");
   args.option("set", "KEY=VALUE", "", "override a scene key, e.g. --set ice.thickness=0.8", true);
-  args.option("color", "FIELD", "damage", "particle colour: damage, broken, speed, height, stress");
+  args.option("color", "FIELD", "damage",
+              "particle colour: damage, broken, speed, height, stress, awake");
   args.option("bonds", "MODE", "damaged",
               "bond lines: damaged (softening and just broken), all, none");
   args.flag("mp4", "also join the frames into DIR/render.mp4 with ffmpeg, if ffmpeg is on PATH");
@@ -126,7 +127,7 @@ int cmd_render(int argc, char** argv) {
                           "'; valid views: " + render::view_names_joined());
     if (!render::parse_field(args.get("color"), &opt.field))
       throw app::ArgError("icedem render: unknown --color '" + args.get("color") +
-                          "'; valid: damage, broken, speed, height, stress");
+                          "'; valid: damage, broken, speed, height, stress, awake");
     const std::string bonds = args.get("bonds");
     if (bonds == "damaged")
       opt.bonds = render::BondMode::kDamaged;

@@ -373,9 +373,12 @@ int cmd_run(int argc, char** argv) {
         last_print = Clock::now();
         const double wall = std::chrono::duration<double>(last_print - t0).count();
         const double rate = (sim.time() - 0) / std::max(wall, 1e-9);
-        std::fprintf(stderr, "\r  t = %.2f / %.2f s   %.0f steps/s   %d bonds broken   %s left    ",
+        std::fprintf(stderr,
+                     "\r  t = %.2f / %.2f s   %.0f steps/s   %d bonds broken   %.0f %% awake   %s "
+                     "left    ",
                      sim.time(), duration, static_cast<double>(sim.steps() - start_steps) / wall,
-                     sim.bonds_broken(), format_duration((stop_at - sim.time()) / rate).c_str());
+                     sim.bonds_broken(), 100.0 * sim.spheres_awake() / sim.particles().size(),
+                     format_duration((stop_at - sim.time()) / rate).c_str());
       }
     }
     if (progress) std::fprintf(stderr, "\n");

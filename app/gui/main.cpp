@@ -481,8 +481,8 @@ int main(int argc, char** argv) {
         const std::string& n = render::view_names()[k];
         if (ImGui::Button(n.c_str())) set_view(n, v, fb_w, fb_h);
       }
-      const char* fields[] = {"damage", "broken", "speed", "height", "stress"};
-      if (ImGui::Combo("colour", &field_index, fields, 5))
+      const char* fields[] = {"damage", "broken", "speed", "height", "stress", "awake"};
+      if (ImGui::Combo("colour", &field_index, fields, 6))
         opt.field = render::all_fields()[size_t(field_index)];
       const char* bonds[] = {"none", "damaged", "all"};
       if (ImGui::Combo("bonds", &bond_mode, bonds, 3)) opt.bonds = render::BondMode(bond_mode);

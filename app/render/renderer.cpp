@@ -24,6 +24,8 @@ const char* field_name(ColorField f) {
       return "height";
     case ColorField::kStress:
       return "stress";
+    case ColorField::kAwake:
+      return "awake";
   }
   return "?";
 }
@@ -40,14 +42,16 @@ const char* field_label(ColorField f) {
       return "height z (m)";
     case ColorField::kStress:
       return "bond stress / strength";
+    case ColorField::kAwake:
+      return "awake (1) or sleeping (0) ice";
   }
   return "?";
 }
 
 const std::vector<ColorField>& all_fields() {
   static const std::vector<ColorField> f = {ColorField::kDamage, ColorField::kBroken,
-                                            ColorField::kSpeed, ColorField::kHeight,
-                                            ColorField::kStress};
+                                            ColorField::kSpeed,  ColorField::kHeight,
+                                            ColorField::kStress, ColorField::kAwake};
   return f;
 }
 
@@ -75,6 +79,8 @@ float field_value(const StateView& v, ColorField f, int i) {
       return float(v.position[i].z);
     case ColorField::kStress:
       return v.stress ? v.stress[i] : 0.0f;
+    case ColorField::kAwake:  // every sphere is awake where sleeping is not in use
+      return v.asleep && v.asleep[i] ? 0.0f : 1.0f;
   }
   return 0.0f;
 }
@@ -82,7 +88,7 @@ float field_value(const StateView& v, ColorField f, int i) {
 
 void field_range(const StateView& v, ColorField f, float* lo, float* hi) {
   *lo = 0, *hi = 1;
-  if (f == ColorField::kDamage || f == ColorField::kStress) return;
+  if (f == ColorField::kDamage || f == ColorField::kStress || f == ColorField::kAwake) return;
   float mn = 1e30f, mx = -1e30f;
   for (int i = 0; i < v.n_particles; ++i) {
     const float x = field_value(v, f, i);

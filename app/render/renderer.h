@@ -16,7 +16,7 @@
 namespace icedem::render {
 
 // The particle field shown by colour.
-enum class ColorField { kDamage, kBroken, kSpeed, kHeight, kStress };
+enum class ColorField { kDamage, kBroken, kSpeed, kHeight, kStress, kAwake };
 const char* field_name(ColorField f);   // "damage", "broken", ...
 const char* field_label(ColorField f);  // "bond damage (0..1)", ...
 bool parse_field(const std::string& s, ColorField* f);

@@ -119,6 +119,9 @@ struct RunParams {
   double gravity = 9.81;       // m/s^2
   double speed_limit = 100.0;  // m/s; a particle faster than this means divergence
   bool unprotected = false;    // allow run.dt above the limit and skip divergence checks
+  // Sleeping ice (sim/sleep.h): spheres at rest far from the hull skip their force work.
+  bool sleep = true;          // only in scenes with a ship, the disturbance it is judged by
+  double sleep_speed = 1e-3;  // m/s: a sphere slower than this may sleep, one faster wakes it
 };
 
 struct Params {

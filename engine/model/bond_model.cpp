@@ -143,7 +143,7 @@ struct alignas(64) BondLanes {
 
 ICEDEM_HOT_LOOP
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
-                           int lanes) {
+                           const uint8_t* asleep, int lanes) {
   if (lanes < 1 || lanes > kBondLanes) lanes = kBondLanes;
   const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);
@@ -355,6 +355,10 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
         int count = 0;
         for (int b = B.block_start[k]; b < B.block_start[k + 1]; ++b) {
           if (B.state[b] == kBroken) continue;
+          if (asleep && asleep[B.i[b]] && asleep[B.j[b]]) {
+            stored += B.energy0[b];  // intact (sleeping ends have no damaged bond), unchanged
+            continue;
+          }
           c.bond[count++] = b;
           if (count == lanes) run_chunk(count), count = 0;
         }

@@ -22,9 +22,11 @@ struct BondStepResult {
 // The arithmetic runs on chunks of kBondLanes bonds (lane by lane, in vector instructions of
 // 2 to 8 lanes by the CPU); `lanes` < kBondLanes fills only that many lanes of each chunk (1: one
 // bond at a time, the results being bit for bit the same: tests).
+// `asleep` (per particle, or null): a bond whose two ends are asleep (sim/sleep.h) is skipped,
+// its forces left as they were, and its stored energy counted as its last step left it.
 constexpr int kBondLanes = 8;
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
-                           int lanes = kBondLanes);
+                           const uint8_t* asleep = nullptr, int lanes = kBondLanes);
 
 // Puts every bond's lower particle first (i < j), sorts the bonds by i (every per-bond
 // array; stable, so a lattice's bonds keep their order) and cuts them into blocks of

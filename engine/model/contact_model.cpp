@@ -31,7 +31,7 @@ struct alignas(64) ContactLanes {
 
 ICEDEM_HOT_LOOP
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt, int lanes) {
+                                 double dt, const uint8_t* asleep, int lanes) {
   if (lanes < 1 || lanes > kContactLanes) lanes = kContactLanes;
   const int np = L.size();
   const double zeta = damping_ratio(cp.restitution);
@@ -158,6 +158,11 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
       if (dist2 >= rsum * rsum || dist2 == 0) {
         L.shear[q] = Vec3{};
         L.f_on_i[q] = L.lever_torque[q] = Vec3{};
+        continue;
+      }
+      if (asleep && asleep[i] && asleep[j]) {  // at rest: the spring holds what it held
+        const double overlap = rsum - std::sqrt(dist2);
+        elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
         continue;
       }
       c.pair[count++] = q;

@@ -26,8 +26,11 @@ struct ContactStepResult {
 // breaks under compression no contact force appears out of nothing. Thread-parallel.
 // The arithmetic runs on kContactLanes pairs at a time; `lanes` < kContactLanes fills only that
 // many lanes of each chunk (1: one pair at a time, with bit for bit the same results: tests).
+// `asleep` (per particle, or null): a pair of two sleeping spheres (sim/sleep.h) is skipped,
+// its force and spring left as they were, and its stored energy counted as they hold it.
 constexpr int kContactLanes = 8;
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt, int lanes = kContactLanes);
+                                 double dt, const uint8_t* asleep = nullptr,
+                                 int lanes = kContactLanes);
 
 }  // namespace icedem

@@ -4,12 +4,18 @@
 
 namespace icedem {
 
-WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, double dt) {
+WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, double dt,
+                             const uint8_t* asleep, double* potential) {
   const int n = P.size();
   const Vec3 current{wp.current_x, wp.current_y, 0};
   double dissipated = 0, work = 0, stored = 0;
 #pragma omp parallel for schedule(static) reduction(+ : dissipated, work, stored)
   for (int i = 0; i < n; ++i) {
+    if (asleep && asleep[i]) {
+      stored += potential[i];
+      continue;
+    }
+    if (potential) potential[i] = 0;
     const double r = P.radius[i];
     const double z = P.pos[i].z - wp.level, c = P.cell_height[i];
     const double v_sub = particle_submerged_volume(r, P.volume[i], c, z);
@@ -25,7 +31,9 @@ WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, doub
     P.torque[i] += tdrag;
     dissipated -= (dot(drag, P.vel[i]) + dot(tdrag, P.omega[i])) * dt;
     work += (dot(f, P.vel[i]) + dot(tdrag, P.omega[i])) * dt;
-    stored += wp.density * g * particle_buoyancy_potential(r, P.volume[i], c, z);
+    const double e = wp.density * g * particle_buoyancy_potential(r, P.volume[i], c, z);
+    stored += e;
+    if (potential) potential[i] = e;
   }
   return {dissipated, work, stored};
 }

@@ -458,6 +458,9 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["threads"] = threads;
   j["particle_steps_per_second"] =
       wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
+  // Sleeping ice: whether it was on, and the mean fraction of the spheres awake per step.
+  j["sleep"] = sim.sleeping_in_use();
+  j["active_fraction"] = sim.mean_awake_fraction();
   json parts;
   for (int k = 0; k < static_cast<int>(Part::kCount); ++k)
     parts[part_name(static_cast<Part>(k))] = {{"seconds", sim.timers().seconds[k]},

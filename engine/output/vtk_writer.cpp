@@ -219,6 +219,8 @@ void write_particles_vtp(const StateView& v, const std::string& path) {
   scalars(f, "Float32", "damage", n, [&](long long k) { f.real(v.damage ? v.damage[k] : 0.0f); });
   scalars(f, "Int32", "broken", n, [&](long long k) { f.num(v.broken ? v.broken[k] : 0); });
   scalars(f, "Float32", "stress", n, [&](long long k) { f.real(v.stress ? v.stress[k] : 0.0f); });
+  scalars(f, "UInt8", "asleep", n,
+          [&](long long k) { f.num(v.asleep ? static_cast<int>(v.asleep[k]) : 0); });
   f.put("</PointData>\n");
   points(f, v.position, n);
   cells(f, "Verts", n, 1, [](long long cell, int) { return cell; });

@@ -223,6 +223,12 @@ const std::vector<Key>& keys() {
           "a particle faster than this stops the run as diverged"),
       BOOL("run.unprotected", run.unprotected,
            "allow run.dt above the stable limit and skip divergence checks (for tests)"),
+      BOOL("run.sleep", run.sleep,
+           "sleeping ice: spheres at rest far from the hull and from any crack skip their force "
+           "work until a wave, a contact or a break reaches them (scenes with a ship)"),
+      NUM("run.sleep_speed", run.sleep_speed, "m/s", positive(),
+          "sleeping ice: below this speed a sphere is at rest; a neighbour faster than it wakes "
+          "a sleeping one"),
   };
   return k;
 }

@@ -101,6 +101,9 @@ void Simulation::save(ByteWriter& w) const {
   w.pod(m.boundary_elastic), w.pod(m.released);
   w.pod(m.last_stored), w.pod(m.step_residual), w.pod(m.step_residual_t);
   w.pod(m.hb);  // the free hull's state (unused, and the same bits, for a kinematic one)
+  // Sleeping ice: who sleeps, and each sphere's quiet checks (empty vectors without it).
+  w.vec(m.sleep.asleep), w.vec(m.sleep.quiet), w.vec(m.water_potential);
+  w.pod(m.sleep.awake), w.pod(m.sleep.awake_sum), w.pod(m.sleep.steps);
 }
 
 void Simulation::load(ByteReader& r) {
@@ -143,6 +146,15 @@ void Simulation::load(ByteReader& r) {
   std::memcpy(m.step_residual, r.pod<Row>().data(), sizeof m.step_residual);
   std::memcpy(m.step_residual_t, r.pod<Row>().data(), sizeof m.step_residual_t);
   m.hb = r.pod<HullBodyState>();
+  r.vec(m.sleep.asleep), r.vec(m.sleep.quiet), r.vec(m.water_potential);
+  if (m.sleep.asleep.size() != m.sleep.wake.size() || m.sleep.quiet.size() != m.sleep.wake.size() ||
+      m.water_potential.size() != m.sleep.wake.size())
+    throw CheckpointError("the checkpoint was written with run.sleep = " +
+                          std::string(m.use_sleep ? "false" : "true") + ", this scene has " +
+                          std::string(m.use_sleep ? "true" : "false"));
+  m.sleep.awake = r.pod<int>();
+  m.sleep.awake_sum = r.pod<double>();
+  m.sleep.steps = r.pod<long long>();
 }
 
 }  // namespace icedem

@@ -20,7 +20,8 @@ struct CheckpointError : std::runtime_error {
 // 7: forces rows carry the resistance by hull region and by ice state.
 // 8: the free hull's body state; HullLoad carries the ice's moment; forces rows the motions.
 // 9: the free hull's body state carries its distance over ground (a turning free hull).
-constexpr uint32_t kCheckpointVersion = 9;
+// 10: sleeping ice: each sphere's sleep state and quiet checks, the awake fraction's sums.
+constexpr uint32_t kCheckpointVersion = 10;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

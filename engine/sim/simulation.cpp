@@ -171,6 +171,18 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 
   m.breaks.reserve(m.B.size());  // every bond breaks at most once: no growth inside a step
   m.pairs.skin = 0.1 * m.cover.diameter;
+  // Sleeping ice: judged by the hull, so only in a scene with one.
+  m.use_sleep = m.p.run.sleep && m.use_hull;
+  if (m.use_sleep) {
+    SleepRules& r = m.sleep_rules;
+    r.speed = m.p.run.sleep_speed;
+    r.accel = r.speed / (kQuietChecks * kSleepCheckInterval);
+    r.margin = std::max(5 * m.cover.diameter, 2 * m.p.ice.thickness);
+    r.hull_lo = m.hull.lo, r.hull_hi = m.hull.hi, r.has_hull = true;
+    r.check_every = std::max(1, static_cast<int>(std::lround(kSleepCheckInterval / m.dt)));
+    init_sleep(m.sleep, m.B, n);
+    m.water_potential.assign(n, 0);
+  }
   m.compute_forces();
   m.close_books(m.kick(0), true);
 }
@@ -179,10 +191,11 @@ Simulation::~Simulation() = default;
 
 double Simulation::Impl::kick(double h) {
   const int n = P.size();
+  const uint8_t* zz = asleep();
   double kinetic = 0;
 #pragma omp parallel for schedule(static) reduction(+ : kinetic)
   for (int i = 0; i < n; ++i) {
-    if (!(P.flags[i] & kFixed)) {
+    if (!(P.flags[i] & kFixed) && !(zz && zz[i])) {
       P.vel[i] += P.force[i] * (h / P.mass[i]);
       P.omega[i] += P.torque[i] * (h / P.inertia[i]);
     }
@@ -244,7 +257,7 @@ void Simulation::Impl::compute_forces() {
   }
   if (use_bonds) {
     ScopedTimer timer(timers, Part::kBonds);
-    const BondStepResult r = bond_forces(P, B, p.bond, dt, t);
+    const BondStepResult r = bond_forces(P, B, p.bond, dt, t, asleep());
     book(LedgerPart::kBonds, r.stored, r.dissipated, r.work);
     if (r.broke > 0) {
       for (int b = 0; b < B.size(); ++b)
@@ -263,13 +276,15 @@ void Simulation::Impl::compute_forces() {
       if (pair_list_stale(P, pairs)) build_pair_list(P, pairs, grid);
     }
     ScopedTimer timer(timers, Part::kContacts);
-    const ContactStepResult r = contact_forces(P, pairs, p.contact, dt);
+    const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, asleep());
     book(LedgerPart::kContacts, r.elastic, r.dissipated, r.work);
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
-    // their own radius times its n x f_t as torque.
+    // their own radius times its n x f_t as torque. A sleeping sphere's force is not used.
+    const uint8_t* zz = asleep();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
+      if (zz && zz[i]) continue;
       Vec3 f = P.force[i], lever{};
       for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
         const int q = pairs.incidence.item[e];
@@ -285,7 +300,8 @@ void Simulation::Impl::compute_forces() {
   }
   if (use_water) {
     ScopedTimer timer(timers, Part::kWater);
-    const WaterStepResult r = water_forces(P, p.water, g, dt);
+    const WaterStepResult r =
+        water_forces(P, p.water, g, dt, asleep(), use_sleep ? water_potential.data() : nullptr);
     book(LedgerPart::kWater, r.stored, r.dissipated, r.work);
   }
   if (use_boundary) {
@@ -298,7 +314,7 @@ void Simulation::Impl::compute_forces() {
     ScopedTimer timer(timers, Part::kHull);
     const ShipPose sp = pose(t);
     const HullStepResult r =
-        hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs);
+        hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs, asleep());
     hull_work += r.work;
     hull_step_work = r.work;
     book(LedgerPart::kHull, r.elastic, r.dissipated, r.particle_work);
@@ -363,10 +379,35 @@ void Simulation::step() {
   }
   m.t += m.dt;
   m.steps++;
+  if (m.use_sleep) {  // what reached a sleeping sphere wakes it before its forces are due
+    ScopedTimer timer(m.timers, Part::kSleep);
+    const ShipPose sp = m.pose(m.t);
+    wake_pass(m.P, m.B, m.pairs, m.sleep_rules, &sp, m.sleep);
+  }
   m.compute_forces();
-  ScopedTimer timer(m.timers, Part::kIntegrate);
-  if (m.free_hull) kick(m.body, m.hb, 0.5 * m.dt);
-  m.close_books(m.kick(0.5 * m.dt), false);
+  {
+    ScopedTimer timer(m.timers, Part::kIntegrate);
+    if (m.free_hull) kick(m.body, m.hb, 0.5 * m.dt);
+    m.close_books(m.kick(0.5 * m.dt), false);
+  }
+  if (m.use_sleep && m.steps % m.sleep_rules.check_every == 0) {
+    ScopedTimer timer(m.timers, Part::kSleep);
+    const ShipPose sp = m.pose(m.t);
+    // The kinetic energy of the spheres stopped: dissipated, and out of the motion's books.
+    const double stopped = sleep_pass(m.P, m.B, m.sleep_rules, &sp, m.sleep);
+    m.dissipated += stopped;
+    m.last_stored[kLedgerParts] -= stopped;
+  }
+}
+
+bool Simulation::sleeping_in_use() const {
+  return impl_->use_sleep;
+}
+int Simulation::spheres_awake() const {
+  return impl_->use_sleep ? awake_now(impl_->sleep, impl_->P.size()) : impl_->P.size();
+}
+double Simulation::mean_awake_fraction() const {
+  return impl_->use_sleep ? icedem::mean_awake_fraction(impl_->sleep) : 1.0;
 }
 
 void Simulation::begin_ledger_interval() {
@@ -582,6 +623,7 @@ StateView Simulation::view() {
   v.damage = m.P.damage.data();
   v.broken = m.P.broken.data();
   v.stress = m.P.stress.data();
+  v.asleep = m.asleep();
   v.n_bonds = m.B.size();
   v.bond_i = m.B.i.data();
   v.bond_j = m.B.j.data();

@@ -86,6 +86,11 @@ class Simulation {
   // calls it after each output row.
   void begin_ledger_interval();
   bool diverged(std::string* why) const;  // non-finite state or a particle above the speed limit
+  // Sleeping ice (sim/sleep.h): whether this scene uses it, the spheres awake in the last
+  // step, and the mean fraction awake over the steps so far (1 when it is not in use).
+  bool sleeping_in_use() const;
+  int spheres_awake() const;
+  double mean_awake_fraction() const;
 
   // Per-triangle ice load, accumulated since reset_triangle_stats() (N, world frame).
   const TriMesh& hull_mesh() const;                           // ship frame; empty without a ship

@@ -10,6 +10,7 @@
 #include "search/pair_list.h"
 #include "ship/free_hull.h"
 #include "sim/simulation.h"
+#include "sim/sleep.h"
 
 namespace icedem {
 
@@ -63,6 +64,12 @@ struct Simulation::Impl {
   double last_stored[kLedgerParts + 1] = {};
   double step_residual[kLedgerParts + 1] = {}, step_residual_t[kLedgerParts + 1] = {};
   StepTimers timers;
+  // Sleeping ice (sim/sleep.h): in use with run.sleep in a scene with a ship.
+  bool use_sleep = false;
+  SleepRules sleep_rules;
+  SleepState sleep;
+  std::vector<double> water_potential;  // J, each sphere's buoyancy potential (sleeping ones')
+  const uint8_t* asleep() const { return use_sleep ? sleep.asleep.data() : nullptr; }
 
   ShipPose pose(double time) const;
   void compute_forces();

@@ -12,12 +12,13 @@ enum class Part {
   kWater,
   kBoundary,
   kIntegrate,
+  kSleep,
   kOutput,
   kCount
 };
 inline const char* part_name(Part p) {
   static const char* names[] = {"neighbour_search", "contacts",    "bonds", "hull_contact", "water",
-                                "boundary",         "integration", "output"};
+                                "boundary",         "integration", "sleep", "output"};
   return names[static_cast<int>(p)];
 }
 

@@ -21,6 +21,7 @@ struct StateView {
   const float* damage = nullptr;    // largest damage of the particle's bonds (0..1)
   const int32_t* broken = nullptr;  // number of the particle's bonds that have broken
   const float* stress = nullptr;    // largest bond stress ratio sigma/sigma_c (1 = onset)
+  const uint8_t* asleep = nullptr;  // 1 = sleeping ice (sim/sleep.h); null: no sleeping in use
 
   // Bonds (n_bonds entries each). End points index the particle arrays.
   int n_bonds = 0;

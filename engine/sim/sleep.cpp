@@ -1,0 +1,166 @@
+#include "sim/sleep.h"
+
+#include <cmath>
+
+#include "core/mat3.h"
+#include "model/hull_contact.h"
+#include "search/pair_list.h"
+
+namespace icedem {
+
+namespace {
+
+// Inside the hull's zone: its bounding box, in the ship frame, widened by the margin.
+bool in_hull_zone(const SleepRules& r, const ShipPose* pose, const Vec3& x) {
+  if (!r.has_hull || !pose) return false;
+  const Vec3 q = transpose_times(pose->rot, x - pose->position);
+  const double m = r.margin;
+  return q.x > r.hull_lo.x - m && q.x < r.hull_hi.x + m && q.y > r.hull_lo.y - m &&
+         q.y < r.hull_hi.y + m && q.z > r.hull_lo.z - m && q.z < r.hull_hi.z + m;
+}
+
+// Faster than the rest speed, by translation or by spin at the surface.
+bool moving(const Particles& P, int i, double v2) {
+  return norm2(P.vel[i]) >= v2 || norm2(P.omega[i]) * P.radius[i] * P.radius[i] >= v2;
+}
+
+}  // namespace
+
+void init_sleep(SleepState& s, const Bonds& B, int n) {
+  s.asleep.assign(n, 0);
+  s.wake.assign(n, 0);
+  s.quiet.assign(n, 0);
+  s.bond_start.assign(n + 1, 0);
+  const int nb = B.size();
+  for (int b = 0; b < nb; ++b) ++s.bond_start[B.i[b] + 1], ++s.bond_start[B.j[b] + 1];
+  for (int p = 0; p < n; ++p) s.bond_start[p + 1] += s.bond_start[p];
+  s.bond_of.assign(2 * static_cast<size_t>(nb), 0);
+  std::vector<int32_t> fill(s.bond_start.begin(), s.bond_start.end() - 1);
+  for (int b = 0; b < nb; ++b) s.bond_of[fill[B.i[b]]++] = b, s.bond_of[fill[B.j[b]]++] = b;
+  s.awake = n;
+  s.awake_sum = 0;
+  s.steps = 0;
+}
+
+namespace {
+
+// Whether sphere j, awake, disturbs a sleeping neighbour: it moves faster than the rest speed
+// (a fixed sphere: at all), or it has a broken bond.
+bool disturbs(const Particles& P, int j, double v2) {
+  if (P.broken[j] > 0) return true;
+  if (P.flags[j] & kFixed) return norm2(P.vel[j]) > 0 || norm2(P.omega[j]) > 0;
+  return moving(P, j, v2);
+}
+
+// Calls f(k) for every bonded and listed contact neighbour k of p.
+template <class F>
+void for_each_neighbour(const Bonds& B, const PairList& L, const SleepState& s, int p, F&& f) {
+  for (int e = s.bond_start[p]; e < s.bond_start[p + 1]; ++e) {
+    const int b = s.bond_of[e];
+    f(B.i[b] == p ? B.j[b] : B.i[b]);
+  }
+  if (L.incidence.start.empty()) return;
+  for (int e = L.incidence.start[p]; e < L.incidence.start[p + 1]; ++e) {
+    const int q = L.incidence.item[e];
+    f(L.incidence.first[e] ? L.j[q] : L.i[q]);
+  }
+}
+
+}  // namespace
+
+int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
+              const ShipPose* pose, SleepState& s) {
+  const int n = P.size();
+  const int sleeping = n - s.awake;
+  ++s.steps;
+  if (sleeping == 0) {  // nothing to wake
+    s.awake_sum += 1.0;
+    return 0;
+  }
+  const double v2 = r.speed * r.speed;
+  uint8_t* wake = s.wake.data();
+  const uint8_t* asleep = s.asleep.data();
+  // Whichever side is smaller looks at its neighbours; both mark the same spheres.
+  if (sleeping <= s.awake) {
+    // Each sleeping sphere looks for a disturbing neighbour.
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      if (!asleep[i]) continue;
+      bool hit = false;
+      for_each_neighbour(B, L, s, i,
+                         [&](int k) { hit = hit || (!asleep[k] && disturbs(P, k, v2)); });
+      wake[i] = hit;
+    }
+  } else {
+    // Each disturbing sphere marks its sleeping neighbours. Several may mark the same one:
+    // each writes 1, atomically, so the marks do not depend on the threads' order.
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < n; ++j) {
+      if (asleep[j] || !disturbs(P, j, v2)) continue;
+      for_each_neighbour(B, L, s, j, [&](int k) {
+        if (asleep[k]) {
+#pragma omp atomic write
+          wake[k] = 1;
+        }
+      });
+    }
+  }
+  int woken = 0;
+#pragma omp parallel for schedule(static) reduction(+ : woken)
+  for (int i = 0; i < n; ++i) {
+    if (!s.asleep[i]) continue;
+    if (wake[i] || P.broken[i] > 0 || in_hull_zone(r, pose, P.pos[i])) {
+      s.asleep[i] = 0, s.quiet[i] = 0;
+      ++woken;
+    }
+    wake[i] = 0;
+  }
+  s.awake += woken;
+  s.awake_sum += static_cast<double>(s.awake) / n;
+  return woken;
+}
+
+double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipPose* pose,
+                  SleepState& s) {
+  const int n = P.size();
+  const double v2 = r.speed * r.speed, a = r.accel;
+  double removed = 0;
+  int fell = 0;
+#pragma omp parallel for schedule(static) reduction(+ : removed, fell)
+  for (int i = 0; i < n; ++i) {
+    if (s.asleep[i]) continue;
+    bool quiet = !(P.flags[i] & kFixed) && P.broken[i] == 0 && !moving(P, i, v2);
+    if (quiet) {
+      const double m = P.mass[i], I = P.inertia[i], ri = P.radius[i];
+      quiet =
+          norm2(P.force[i]) < (m * a) * (m * a) && norm2(P.torque[i]) * ri * ri < (I * a) * (I * a);
+    }
+    for (int e = s.bond_start[i]; quiet && e < s.bond_start[i + 1]; ++e) {
+      const int b = s.bond_of[e];
+      const int k = B.i[b] == i ? B.j[b] : B.i[b];
+      quiet = B.state[b] == kIntact && P.broken[k] == 0;
+    }
+    if (quiet) quiet = !in_hull_zone(r, pose, P.pos[i]);
+    if (!quiet) {
+      s.quiet[i] = 0;
+      continue;
+    }
+    if (++s.quiet[i] < kQuietChecks) continue;
+    removed += 0.5 * (P.mass[i] * norm2(P.vel[i]) + P.inertia[i] * norm2(P.omega[i]));
+    P.vel[i] = P.omega[i] = Vec3{};
+    s.asleep[i] = 1;
+    ++fell;
+  }
+  s.awake -= fell;
+  return removed;
+}
+
+int awake_now(const SleepState& s, int n) {
+  return s.asleep.empty() ? n : s.awake;
+}
+
+double mean_awake_fraction(const SleepState& s) {
+  return s.steps > 0 ? s.awake_sum / static_cast<double>(s.steps) : 1.0;
+}
+
+}  // namespace icedem

@@ -1,0 +1,82 @@
+// Sleeping ice (issue 15 item 2): a sphere at rest, far from the hull and from any crack,
+// stops moving and skips its share of the force work until something reaches it.
+//
+// A sphere falls asleep when, at every sleep check over a quiet window (kQuietChecks checks,
+// kSleepCheckInterval apart), all of these held:
+//  - its speed and its spin times its radius are below run.sleep_speed (m/s);
+//  - its net force and torque are below what would take it past that speed within the
+//    window: |F| < m a_s and |T| < I a_s / r, with a_s = run.sleep_speed / window;
+//  - none of its bonds is broken or softening, and no bonded neighbour has a broken bond;
+//  - it is not fixed, and it lies outside the hull's zone: the hull's bounding box (ship
+//    frame) widened by the margin max(5 d, 2 h).
+// It then stands still (its velocity and spin are set to zero; that kinetic energy, below
+// m v_s^2 / 2 each, goes to the dissipated books). A bond or a contact between two sleeping
+// spheres is skipped: neither end moves, so its forces stay what they were, and its stored
+// energy is counted as it was.
+//
+// A sleeping sphere wakes, before the forces of the step are computed, when
+//  - a bonded neighbour or a listed contact neighbour (within the pair list's skin) moves
+//    faster than run.sleep_speed, or spins faster than it at its radius (the wave or the
+//    contact reaching it), or is a fixed sphere that moves;
+//  - a bonded neighbour has a broken bond, or one of its own bonds broke (a break near it);
+//  - it enters the hull's zone.
+// Sleeping is decided from the state alone, so runs stay bit-identical for any thread count.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/state.h"
+#include "core/vec3.h"
+
+namespace icedem {
+
+struct PairList;
+struct ShipPose;
+
+// Simulated time between sleep checks (s), and the checks a quiet window holds.
+constexpr double kSleepCheckInterval = 0.01;
+constexpr int kQuietChecks = 20;  // a window of 0.2 s
+
+// The rules' constants for one scene.
+struct SleepRules {
+  double speed = 0;       // m/s, below it a sphere is at rest (run.sleep_speed)
+  double accel = 0;       // m/s^2, a_s = speed / window
+  double margin = 0;      // m, the hull zone's widening
+  Vec3 hull_lo, hull_hi;  // the hull's bounding box, ship frame (m); empty without a hull
+  bool has_hull = false;
+  int check_every = 1;  // steps between sleep checks
+};
+
+// The sleep state of every sphere, and the bonded neighbours in CSR form.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
+struct SleepState {
+  std::vector<uint8_t> asleep;      // 1 = at rest: does not move, skips its force work      n
+  std::vector<uint8_t> wake;        // scratch of the wake pass: 1 = woken this step          n
+  std::vector<uint16_t> quiet;      // consecutive sleep checks it passed                     n
+  std::vector<int32_t> bond_start;  // bonds of particle p: [bond_start[p], bond_start[p+1])  n + 1
+  std::vector<int32_t> bond_of;     // bond index                                             2 nb
+  int awake = 0;                    // spheres awake in the current step
+  double awake_sum = 0;             // sum over the steps of awake / n
+  long long steps = 0;              // steps counted in awake_sum
+};
+// clang-format on
+
+// Sizes the state for n spheres, all awake, and lists each sphere's bonds.
+void init_sleep(SleepState& s, const Bonds& B, int n);
+
+// Wakes the sleeping spheres that something reached (see above); the pose is the hull's at the
+// step's time. Returns the number woken.
+int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
+              const ShipPose* pose, SleepState& s);
+
+// One sleep check: counts each awake sphere's quiet checks and puts to sleep those whose
+// window is full. Returns the kinetic energy their stopping removed (J).
+double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipPose* pose,
+                  SleepState& s);
+
+// The spheres awake now, and the fraction of the run's steps they made (1 without sleeping).
+int awake_now(const SleepState& s, int n);
+double mean_awake_fraction(const SleepState& s);
+
+}  // namespace icedem

@@ -1,0 +1,314 @@
+// Sleeping ice (issue 15 item 2, sim/sleep.h). The rules, one at a time, on a small lattice:
+// a sphere sleeps only after a full quiet window, and motion, an unbalanced force, a damaged
+// bond, a crack beside it or the hull keep it awake; a moving neighbour, a break or the hull
+// wake a sleeping one. The loops skip what two sleeping spheres share exactly: its forces stay
+// and its stored energy is counted as it was. Then a whole run: ice at rest ahead of a ship
+// falls asleep outside the hull's zone, the wave of the ship's contact wakes it, and the run
+// says how much of the ice was awake.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/state.h"
+#include "geometry/ice_cover.h"
+#include "geometry/mesh.h"
+#include "model/bond_model.h"
+#include "model/hull_contact.h"
+#include "run_helpers.h"
+#include "search/pair_list.h"
+#include "sim/simulation.h"
+#include "sim/sleep.h"
+
+namespace icedem::test {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr double kSpeed = 1e-3;  // m/s, the rest speed of these tests
+
+// A floating lattice of 8 x 4 spheres of 0.25 m in one layer, with its bonds, at rest.
+struct Lattice {
+  Params p;
+  Particles P;
+  Bonds B;
+  SleepRules rules;
+  SleepState s;
+  PairList none;  // no contact list: the bonds alone link the spheres
+  Lattice() {
+    p.ice.length = 2, p.ice.width = 1, p.ice.thickness = 0.25, p.ice.particle_diameter = 0.25;
+    build_ice_cover(p, P, B);
+    block_bonds(B, P.size());
+    bond_types(P, B, p.bond);
+    rules.speed = kSpeed;
+    rules.accel = kSpeed / (kQuietChecks * kSleepCheckInterval);
+    init_sleep(s, B, P.size());
+  }
+  int n() const { return P.size(); }
+  void wake_by_hand(int k) {
+    if (s.asleep[k]) s.asleep[k] = 0, ++s.awake;
+  }
+  int asleep() const {
+    int k = 0;
+    for (uint8_t a : s.asleep) k += a;
+    return k;
+  }
+  // The spheres bonded to p.
+  std::vector<int> neighbours(int q) const {
+    std::vector<int> out;
+    for (int b = 0; b < B.size(); ++b) {
+      if (B.i[b] == q) out.push_back(B.j[b]);
+      if (B.j[b] == q) out.push_back(B.i[b]);
+    }
+    return out;
+  }
+};
+
+TEST(SleepPass, ASphereAtRestSleepsAfterAFullQuietWindowAndItsKineticEnergyIsBooked) {
+  Lattice L;
+  double kinetic = 0;
+  for (int i = 0; i < L.n(); ++i) {
+    L.P.vel[i] = Vec3{0.5 * kSpeed, 0, 0};  // below the rest speed
+    kinetic += 0.5 * L.P.mass[i] * norm2(L.P.vel[i]);
+  }
+  for (int c = 1; c < kQuietChecks; ++c) {
+    EXPECT_EQ(sleep_pass(L.P, L.B, L.rules, nullptr, L.s), 0.0);
+    EXPECT_EQ(L.asleep(), 0) << "check " << c << " of a window of " << kQuietChecks;
+  }
+  // The window's last check: every sphere sleeps, stands still, and its kinetic energy is
+  // what the pass returns for the dissipated books.
+  EXPECT_NEAR(sleep_pass(L.P, L.B, L.rules, nullptr, L.s), kinetic, 1e-12 * kinetic);
+  EXPECT_EQ(L.asleep(), L.n());
+  for (int i = 0; i < L.n(); ++i) EXPECT_EQ(norm2(L.P.vel[i]), 0.0);
+}
+
+TEST(SleepPass, MotionAnUnbalancedForceADamagedBondACrackOrTheHullKeepASphereAwake) {
+  Lattice L;
+  const int fast = 1, pushed = 2, spinning = 3;
+  L.P.vel[fast] = Vec3{0, 0, 1.5 * kSpeed};
+  // The force that would take it past the rest speed within the window.
+  L.P.force[pushed] = Vec3{0, 0, 1.5 * L.P.mass[pushed] * L.rules.accel};
+  L.P.omega[spinning] = Vec3{1.5 * kSpeed / L.P.radius[spinning], 0, 0};
+  // A softening bond keeps both its ends awake.
+  const int soft = L.B.size() / 2;
+  L.B.state[soft] = kSoftening;
+  // A broken bond keeps its ends and their bonded neighbours awake.
+  const int cracked = L.n() - 1;
+  L.P.broken[cracked] = 1;
+  std::vector<int> awake = {fast, pushed, spinning, L.B.i[soft], L.B.j[soft], cracked};
+  for (int k : L.neighbours(cracked)) awake.push_back(k);
+  // The hull's zone: a box about sphere 12 (the ship at the world's origin).
+  const int near_hull = 12;
+  L.rules.has_hull = true;
+  L.rules.margin = 0.01;
+  L.rules.hull_lo = L.P.pos[near_hull] - Vec3{0.05, 0.05, 0.05};
+  L.rules.hull_hi = L.P.pos[near_hull] + Vec3{0.05, 0.05, 0.05};
+  awake.push_back(near_hull);
+  ShipPose pose;
+  for (int c = 0; c < 3 * kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, &pose, L.s);
+  std::vector<uint8_t> expect(L.n(), 1);
+  for (int k : awake) expect[k] = 0;
+  for (int i = 0; i < L.n(); ++i) EXPECT_EQ(L.s.asleep[i], expect[i]) << "sphere " << i;
+}
+
+TEST(WakePass, AMovingNeighbourABreakOrTheHullWakeASleepingSphereAndNothingElseDoes) {
+  Lattice L;
+  for (int c = 0; c < kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, nullptr, L.s);
+  ASSERT_EQ(L.asleep(), L.n());
+  // A neighbour slower than the rest speed wakes nothing.
+  const int mover = 9;
+  L.wake_by_hand(mover);
+  L.P.vel[mover] = Vec3{0.9 * kSpeed, 0, 0};
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);
+  EXPECT_EQ(L.s.awake, 1);
+  // Faster than it: its bonded neighbours wake, and only they.
+  L.P.vel[mover] = Vec3{1.1 * kSpeed, 0, 0};
+  const std::vector<int> ring = L.neighbours(mover);
+  ASSERT_GE(ring.size(), 3u);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), static_cast<int>(ring.size()));
+  for (int k : ring) EXPECT_EQ(L.s.asleep[k], 0) << "neighbour " << k;
+  EXPECT_EQ(L.s.awake, 1 + static_cast<int>(ring.size()));
+  // A broken bond wakes its sleeping end.
+  const int cracked = 30;
+  L.P.broken[cracked] = 1;
+  L.P.vel[mover] = Vec3{};
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 1);
+  EXPECT_EQ(L.s.asleep[cracked], 0);
+  // And, awake beside its crack, it wakes its bonded neighbours at the next pass.
+  int asleep_beside = 0;
+  for (int k : L.neighbours(cracked)) asleep_beside += L.s.asleep[k];
+  ASSERT_GT(asleep_beside, 0);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), asleep_beside);
+  for (int k : L.neighbours(cracked)) EXPECT_EQ(L.s.asleep[k], 0) << "beside the crack: " << k;
+  L.P.broken[cracked] = 0;
+  // The hull's zone wakes what it reaches.
+  const int reached = 20;
+  L.rules.has_hull = true;
+  L.rules.hull_lo = L.P.pos[reached] - Vec3{0.01, 0.01, 0.01};
+  L.rules.hull_hi = L.P.pos[reached] + Vec3{0.01, 0.01, 0.01};
+  ShipPose pose;
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, &pose, L.s), 1);
+  EXPECT_EQ(L.s.asleep[reached], 0);
+}
+
+TEST(WakePass, AFixedSphereWakesItsNeighboursWheneverItMoves) {
+  Lattice L;
+  for (int c = 0; c < kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, nullptr, L.s);
+  const int loader = 5;
+  L.P.flags[loader] |= kFixed;
+  L.wake_by_hand(loader);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);  // held still
+  L.P.vel[loader] = Vec3{0, 0, 1e-9};                                // far below the rest speed
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s),
+            static_cast<int>(L.neighbours(loader).size()));
+}
+
+// Between two sleeping spheres nothing moves, so the bond loop may skip the bond: the step's
+// stored energy must be what computing it would give, and its forces must not be added again.
+TEST(BondForces, SkipsABondBetweenSleepingSpheresKeepingItsForceAndCountingItsEnergy) {
+  Lattice L;
+  // Strain the lattice: stretch it by 1e-4 along x, at rest.
+  for (int i = 0; i < L.n(); ++i) L.P.pos[i].x *= 1.0001;
+  const double dt = 1e-5;
+  const BondStepResult first = bond_forces(L.P, L.B, L.p.bond, dt, 0);
+  ASSERT_GT(first.stored, 0);
+  const std::vector<Vec3> fs = L.B.fs;
+  const std::vector<Vec3> force = L.P.force;
+  const std::vector<uint8_t> all(L.n(), 1);
+  const BondStepResult skipped = bond_forces(L.P, L.B, L.p.bond, dt, dt, all.data());
+  EXPECT_EQ(skipped.stored, first.stored);  // the same terms, added in the same order
+  EXPECT_EQ(skipped.work, 0.0);
+  EXPECT_EQ(skipped.dissipated, 0.0);
+  EXPECT_EQ(std::memcmp(L.P.force.data(), force.data(), force.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(L.B.fs.data(), fs.data(), fs.size() * sizeof(Vec3)), 0);
+  // Computing them again at rest gives the same energy: the skip lost nothing.
+  for (int i = 0; i < L.n(); ++i) L.P.force[i] = L.P.torque[i] = Vec3{};
+  EXPECT_EQ(bond_forces(L.P, L.B, L.p.bond, dt, 2 * dt).stored, first.stored);
+}
+
+// A cover of 24 m x 6 m ahead of the 10 m hull, 2 m from its stem. It starts at rest at its
+// floating equilibrium, so once the quiet window has passed every sphere outside the hull's
+// zone (its box widened by max(5 d, 2 h) = 2.5 m) sleeps and every sphere inside it is awake.
+Params sleeping_cover() {
+  Params p;
+  p.ice.length = 24, p.ice.width = 6, p.ice.thickness = 0.5, p.ice.particle_diameter = 0.5;
+  p.ship.enabled = true;
+  p.ship.hull = source("assets/hulls/small-icebreaker.obj");
+  p.ship.draft = 0.9, p.ship.speed = 1.5, p.ship.start_gap = 2.0;
+  p.run.sleep_speed = kSpeed;
+  return p;
+}
+
+TEST(SleepingIce, IceAtRestOutsideTheHullZoneSleepsAfterTheQuietWindowAndTheShipsWaveWakesIt) {
+  const Params p = sleeping_cover();
+  const TriMesh hull = load_mesh(p.ship.hull);
+  Simulation sim(p, &hull);
+  ASSERT_TRUE(sim.sleeping_in_use());
+  const int n = sim.particles().size();
+  const double window = kQuietChecks * kSleepCheckInterval;
+  while (sim.time() < window - 2 * kSleepCheckInterval) sim.step();
+  EXPECT_EQ(sim.spheres_awake(), n) << "asleep before the quiet window has passed";
+  while (sim.time() < window + 2 * kSleepCheckInterval) sim.step();
+  // The hull's zone now, from the mesh's own bounds.
+  Vec3 lo = hull.vertices[0], hi = lo;
+  for (const Vec3& v : hull.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+  }
+  const double margin = std::max(5 * sim.particle_diameter(), 2 * p.ice.thickness);
+  const Vec3 o = sim.ship_position(sim.time());
+  int inside = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 q = sim.particles().pos[i] - o;
+    inside += q.x > lo.x - margin && q.x < hi.x + margin && q.y > lo.y - margin &&
+              q.y < hi.y + margin && q.z > lo.z - margin && q.z < hi.z + margin;
+  }
+  ASSERT_GT(inside, 0);
+  ASSERT_LT(inside, n / 2);
+  EXPECT_EQ(sim.spheres_awake(), inside);
+  EXPECT_LT(sim.mean_awake_fraction(), 1.0);
+  // The hull meets the ice at 1.6 s (its waterline stem is 2 m away at 1.5 m/s; the bow's
+  // flare reaches the edge a little later). The bonded sheet's elastic wave crosses 24 m in
+  // a few ms (sqrt(E / rho) is of order 1 km/s), so by 1.9 s the ice at the far edge, 20 m
+  // beyond the zone, must be awake again.
+  bool far_awake = false;
+  while (sim.time() < 1.9 && !far_awake) {
+    sim.step();
+    const StateView v = sim.view();
+    for (int i = 0; i < n && !far_awake; ++i)
+      far_awake = v.position[i].x > p.ice.start_x + p.ice.length - 1.0 && v.asleep[i] == 0;
+  }
+  EXPECT_TRUE(far_awake) << "the far edge still sleeps at t = " << sim.time() << " s";
+  EXPECT_GT(sim.hull_load().resistance, 0) << "the ship is in the ice";
+}
+
+// The energy ledger closes as well with sleeping ice as without: a sphere that stops gives
+// its kinetic energy to the dissipated books, and the skipped bonds and contacts count their
+// stored energy as they hold it.
+TEST(SleepingIce, TheEnergyBalanceHoldsAsWellAsWithoutSleeping) {
+  double drift[2];
+  for (int on = 0; on < 2; ++on) {
+    Params p = sleeping_cover();
+    p.run.sleep = on == 1;
+    const TriMesh hull = load_mesh(p.ship.hull);
+    Simulation sim(p, &hull);
+    const double b0 = sim.energy().balance();
+    while (sim.time() < 2.0) sim.step();
+    drift[on] = std::abs(sim.energy().balance() - b0) / std::max(sim.energy().hull_work, 1.0);
+  }
+  // Without sleeping, the drift is the integrator's; sleeping may add the stopped spheres'
+  // kinetic energy only through rounding (it is booked), so allow twice the drift, or 0.1 %
+  // of the hull's work, whichever is larger.
+  EXPECT_LE(drift[1], std::max(2 * drift[0], 1e-3)) << "without sleeping: " << drift[0];
+}
+
+// The run reports what sleeping did: summary.json says whether it was on and the mean
+// fraction of the spheres awake; run.sleep = false turns it off.
+TEST(SleepingIce, TheRunReportsTheActiveFractionAndRunSleepFalseTurnsItOff) {
+  const auto d = temp_dir("sleep-cli");
+  const std::string scene = source("tests/scenes/sleep-cover.toml");
+  ASSERT_EQ(icedem("run " + scene + " --threads 2 --out " + (d / "on").string()), 0);
+  ASSERT_EQ(
+      icedem("run " + scene + " --threads 2 --set run.sleep=false --out " + (d / "off").string()),
+      0);
+  const std::string on = slurp(d / "on" / "summary.json"), off = slurp(d / "off" / "summary.json");
+  EXPECT_NE(on.find("\"sleep\": true"), std::string::npos);
+  EXPECT_NE(off.find("\"sleep\": false"), std::string::npos);
+  auto fraction = [](const std::string& s) {
+    const size_t k = s.find("\"active_fraction\": ");
+    return k == std::string::npos ? -1.0 : std::stod(s.substr(k + 19));
+  };
+  EXPECT_GT(fraction(on), 0.0);
+  EXPECT_LT(fraction(on), 0.9);  // the cover sleeps from 0.2 s until the ship's wave at 1.6 s
+  EXPECT_EQ(fraction(off), 1.0);
+  fs::remove_all(d);
+}
+
+// Sleeping is decided from the state alone: one and two threads give the same bits, and a run
+// stopped while the ice sleeps and resumed gives the bits of one that went straight through.
+TEST(SleepingIce, OneAndTwoThreadsAndAResumeGiveTheSameBitsWithSleepingIce) {
+  const auto d = temp_dir("sleep-bits");
+  const std::string scene = source("tests/scenes/sleep-cover.toml");
+  ASSERT_EQ(icedem("run " + scene + " --threads 1 --out " + (d / "t1").string()), 0);
+  ASSERT_EQ(icedem("run " + scene + " --threads 2 --out " + (d / "t2").string()), 0);
+  // Stopped at 0.9 s, when the cover outside the hull's zone sleeps, then resumed.
+  ASSERT_EQ(icedem("run " + scene + " --threads 2 --until 0.9 --out " + (d / "split").string()), 1);
+  ASSERT_EQ(icedem("run --threads 2 --resume " + (d / "split").string()), 0);
+  const std::string f1 = slurp(d / "t1" / "forces.csv");
+  ASSERT_GT(f1.size(), 1000u);
+  EXPECT_EQ(f1, slurp(d / "t2" / "forces.csv"));
+  EXPECT_EQ(f1, slurp(d / "split" / "forces.csv"));
+  EXPECT_EQ(slurp(d / "t1" / "breaks.csv"), slurp(d / "t2" / "breaks.csv"));
+  EXPECT_EQ(slurp(d / "t1" / "breaks.csv"), slurp(d / "split" / "breaks.csv"));
+  EXPECT_EQ(slurp(d / "t2" / "energy.csv"), slurp(d / "split" / "energy.csv"));
+  // The ship must break ice in it, or the comparison proves little.
+  const std::string breaks = slurp(d / "t1" / "breaks.csv");
+  EXPECT_GT(std::count(breaks.begin(), breaks.end(), '\n'), 1);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace icedem::test
