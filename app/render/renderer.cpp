@@ -62,6 +62,7 @@ bool parse_field(const std::string& s, ColorField* f) {
 }
 
 Colormap default_colormap(ColorField f) {
+  if (f == ColorField::kAwake) return Colormap::kCoolwarm;  // blue asleep, red awake
   return (f == ColorField::kSpeed || f == ColorField::kHeight) ? Colormap::kViridis
                                                                : Colormap::kIce;
 }

@@ -41,6 +41,10 @@ double bytes_per_bond_state() {
   return 3 * kI + 2 * kU8 + 4 * kD + 2 * kV + 2 * kF;
 }
 
+bool sleeping(const Params& p) {
+  return p.ship.enabled && p.run.sleep;
+}
+
 double bytes_per_particle(const Params& p) {
   double b = bytes_per_particle_state();
   // PairList: start, incidence.start (i32), pos_at_build (Vec3); CellGrid: cell_of, count,
@@ -48,6 +52,8 @@ double bytes_per_particle(const Params& p) {
   b += 2 * kI + kV + 4 * kI;
   if (p.ship.enabled)  // HullContactScratch: force, yaw, count, tri and fn of its one contact
     b += kV + kD + kU8 + kI + kF;
+  if (sleeping(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start (i32); the
+    b += 2 * kU8 + 2.0 + kI + kD;  // buoyancy potential kept for a sleeping sphere (double)
   return b;
 }
 
@@ -89,7 +95,9 @@ MemoryEstimate estimate_memory(const Params& p) {
   e.pairs = saturate(np);
   double per_particle = bytes_per_particle(p);
   if (!p.contact.enabled) per_particle -= 2 * kI + kV + 4 * kI;
-  e.bytes = n * per_particle + nb * bytes_per_bond() + np * bytes_per_pair();
+  // Sleeping ice lists each sphere's bonds: two i32 per bond.
+  const double per_bond = bytes_per_bond() + (sleeping(p) ? 2 * kI : 0);
+  e.bytes = n * per_particle + nb * per_bond + np * bytes_per_pair();
   return e;
 }
 

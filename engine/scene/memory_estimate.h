@@ -10,6 +10,7 @@
 // Bytes per item (64-bit build; measured with sizeof from the structs, see the .cpp):
 //   particle state (Particles)                           197 B
 //   hull scratch (ship enabled, one contact per sphere)   41 B
+//   sleeping ice (ship enabled, run.sleep)                 16 B, and 8 B per bond
 //   contact search per particle (PairList, CellGrid)     48 B
 //   contact pairs: kPairsPerParticle = 13 per particle x 122 B per pair
 //   bond (Bonds 102 B, reserved BreakEvent 40 B)         142 B
@@ -37,6 +38,7 @@ struct MemoryEstimate {
 double bytes_per_particle_state();                // Particles only
 double bytes_per_bond_state();                    // Bonds only
 double bytes_per_particle(const Params& params);  // everything charged per particle
+bool sleeping(const Params& params);              // sleeping ice is in use (sim/sleep.h)
 double bytes_per_bond();                          // everything charged per bond
 double bytes_per_pair();                  // one contact pair (PairList + CellGrid + incidence)
 constexpr double kPairsPerParticle = 13;  // capacity provisioned for contact pairs
