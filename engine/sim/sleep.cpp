@@ -24,26 +24,6 @@ bool moving(const Particles& P, int i, double v2) {
   return norm2(P.vel[i]) >= v2 || norm2(P.omega[i]) * P.radius[i] * P.radius[i] >= v2;
 }
 
-}  // namespace
-
-void init_sleep(SleepState& s, const Bonds& B, int n) {
-  s.asleep.assign(n, 0);
-  s.wake.assign(n, 0);
-  s.quiet.assign(n, 0);
-  s.bond_start.assign(n + 1, 0);
-  const int nb = B.size();
-  for (int b = 0; b < nb; ++b) ++s.bond_start[B.i[b] + 1], ++s.bond_start[B.j[b] + 1];
-  for (int p = 0; p < n; ++p) s.bond_start[p + 1] += s.bond_start[p];
-  s.bond_of.assign(2 * static_cast<size_t>(nb), 0);
-  std::vector<int32_t> fill(s.bond_start.begin(), s.bond_start.end() - 1);
-  for (int b = 0; b < nb; ++b) s.bond_of[fill[B.i[b]]++] = b, s.bond_of[fill[B.j[b]]++] = b;
-  s.awake = n;
-  s.awake_sum = 0;
-  s.steps = 0;
-}
-
-namespace {
-
 // Whether sphere j, awake, disturbs a sleeping neighbour: it moves faster than the rest speed
 // (a fixed sphere: at all), or it has a broken bond.
 bool disturbs(const Particles& P, int j, double v2) {
@@ -67,6 +47,22 @@ void for_each_neighbour(const Bonds& B, const PairList& L, const SleepState& s, 
 }
 
 }  // namespace
+
+void init_sleep(SleepState& s, const Bonds& B, int n) {
+  s.asleep.assign(n, 0);
+  s.wake.assign(n, 0);
+  s.quiet.assign(n, 0);
+  s.bond_start.assign(n + 1, 0);
+  const int nb = B.size();
+  for (int b = 0; b < nb; ++b) ++s.bond_start[B.i[b] + 1], ++s.bond_start[B.j[b] + 1];
+  for (int p = 0; p < n; ++p) s.bond_start[p + 1] += s.bond_start[p];
+  s.bond_of.assign(2 * static_cast<size_t>(nb), 0);
+  std::vector<int32_t> fill(s.bond_start.begin(), s.bond_start.end() - 1);
+  for (int b = 0; b < nb; ++b) s.bond_of[fill[B.i[b]]++] = b, s.bond_of[fill[B.j[b]]++] = b;
+  s.awake = n;
+  s.awake_sum = 0;
+  s.steps = 0;
+}
 
 int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
               const ShipPose* pose, SleepState& s) {
