@@ -303,6 +303,7 @@ int cmd_run(int argc, char** argv) {
         drv.acc.resistance_by_region[k] += l.resistance_by_region[k];
       for (int k = 0; k < analysis::kIceStates; ++k)
         drv.acc.resistance_by_state[k] += l.resistance_by_state[k];
+      drv.acc.awake += static_cast<double>(sim.spheres_awake()) / sim.particles().size();
       ++drv.acc_steps;
       // Row k ends at k * interval; computed from the row count so a resumed run agrees.
       const double next_row = interval * static_cast<double>(rec->rows().size() + 1);
@@ -318,6 +319,7 @@ int cmd_run(int argc, char** argv) {
           row.resistance_by_region[k] = drv.acc.resistance_by_region[k] * inv;
         for (int k = 0; k < analysis::kIceStates; ++k)
           row.resistance_by_state[k] = drv.acc.resistance_by_state[k] * inv;
+        row.awake = drv.acc.awake * inv;
         row.stem_travel = sim.stem_travel_now();
         row.motion = sim.ship_motion();
         row.bonds_broken = sim.bonds_broken();

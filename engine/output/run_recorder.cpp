@@ -102,7 +102,7 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
   std::string header = "t,fx,fy,fz,resistance,yaw_moment,stem_travel,bonds_intact,bonds_broken";
   for (const char* name : kHullRegionNames) header += std::string(",resistance_") + name;
   for (const char* name : analysis::kIceStateNames) header += std::string(",resistance_") + name;
-  header += ",ship_speed,heave,roll,pitch,yaw";
+  header += ",ship_speed,heave,roll,pitch,yaw,awake";
   std::fprintf(forces_, "%s\n", header.c_str());
   std::fprintf(energy_,
                "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,"
@@ -163,8 +163,8 @@ void RunRecorder::emit(const ForceRow& r, const Energy& e) {
                r.bonds_broken);
   for (double v : r.resistance_by_region) std::fprintf(forces_, ",%.9g", v);
   for (double v : r.resistance_by_state) std::fprintf(forces_, ",%.9g", v);
-  std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g", r.motion.speed, r.motion.heave, r.motion.roll,
-               r.motion.pitch, r.motion.yaw);
+  std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.6f", r.motion.speed, r.motion.heave,
+               r.motion.roll, r.motion.pitch, r.motion.yaw, r.awake);
   std::fputc('\n', forces_);
   std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t, e.kinetic,
                e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic, e.gravity,

@@ -32,6 +32,7 @@ struct ForceRow {
   double resistance_by_region[kHullRegions] = {};
   double resistance_by_state[analysis::kIceStates] = {};
   ShipMotion motion;  // at the interval's end (not a mean): speed, heave and attitude
+  double awake = 0;   // mean fraction of the spheres awake (sleeping ice, sim/sleep.h; 1 without)
 };
 
 // The three stages of a run (seed Fig. 6), planned from the ship's motion and the geometry
