@@ -21,6 +21,7 @@
 #include "model/hull_contact.h"
 #include "run_helpers.h"
 #include "search/pair_list.h"
+#include "sim/energy.h"
 #include "sim/simulation.h"
 #include "sim/sleep.h"
 
@@ -245,24 +246,36 @@ TEST(SleepingIce, IceAtRestOutsideTheHullZoneSleepsAfterTheQuietWindowAndTheShip
   EXPECT_GT(sim.hull_load().resistance, 0) << "the ship is in the ice";
 }
 
-// The energy ledger closes as well with sleeping ice as without: a sphere that stops gives
-// its kinetic energy to the dissipated books, and the skipped bonds and contacts count their
-// stored energy as they hold it.
-TEST(SleepingIce, TheEnergyBalanceHoldsAsWellAsWithoutSleeping) {
-  double drift[2];
+// The energy ledger closes as well with sleeping ice as without: the whole balance, and each
+// part's own books step by step (Energy::step_residual). Here the cover sleeps at rest before
+// the contact, so the books that sleeping touches are the water's: a sleeping sphere counts
+// the buoyancy potential it kept, and one skipped without it would make the water's residual
+// jump by its whole potential in one step. The stopped spheres' kinetic energy and the
+// skipped bonds' energy are near zero in this cover at rest: BondForces.SkipsABond... and
+// SleepPass.* check those.
+TEST(SleepingIce, TheEnergyBalanceAndEachPartsBooksHoldAsWellAsWithoutSleeping) {
+  double drift[2], residual[2][kLedgerParts + 1];
   for (int on = 0; on < 2; ++on) {
     Params p = sleeping_cover();
     p.run.sleep = on == 1;
     const TriMesh hull = load_mesh(p.ship.hull);
     Simulation sim(p, &hull);
     const double b0 = sim.energy().balance();
+    sim.begin_ledger_interval();
     while (sim.time() < 2.0) sim.step();
-    drift[on] = std::abs(sim.energy().balance() - b0) / std::max(sim.energy().hull_work, 1.0);
+    const Energy e = sim.energy();
+    drift[on] = std::abs(e.balance() - b0) / std::max(e.hull_work, 1.0);
+    for (int k = 0; k <= kLedgerParts; ++k) residual[on][k] = std::abs(e.step_residual[k]);
   }
   // Without sleeping, the drift is the integrator's; sleeping may add the stopped spheres'
   // kinetic energy only through rounding (it is booked), so allow twice the drift, or 0.1 %
-  // of the hull's work, whichever is larger.
+  // of the hull's work, whichever is larger. Each part's largest step residual likewise:
+  // twice that without sleeping, or 1 mJ (the residuals are of order F^2 dt^2 / m).
   EXPECT_LE(drift[1], std::max(2 * drift[0], 1e-3)) << "without sleeping: " << drift[0];
+  for (int k = 0; k <= kLedgerParts; ++k)
+    EXPECT_LE(residual[1][k], std::max(2 * residual[0][k], 1e-3))
+        << ledger_part_name(static_cast<LedgerPart>(k)) << ": " << residual[0][k]
+        << " J without sleeping";
 }
 
 // The run reports what sleeping did: summary.json says whether it was on and the mean
