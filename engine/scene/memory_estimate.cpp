@@ -11,6 +11,7 @@
 #include "geometry/ice_cover.h"
 #include "model/hull_contact.h"
 #include "search/pair_list.h"
+#include "sim/sleep.h"
 
 namespace icedem {
 
@@ -41,10 +42,6 @@ double bytes_per_bond_state() {
   return 3 * kI + 2 * kU8 + 4 * kD + 2 * kV + 2 * kF;
 }
 
-bool sleeping(const Params& p) {
-  return p.ship.enabled && p.run.sleep;
-}
-
 double bytes_per_particle(const Params& p) {
   double b = bytes_per_particle_state();
   // PairList: start, incidence.start (i32), pos_at_build (Vec3); CellGrid: cell_of, count,
@@ -52,7 +49,7 @@ double bytes_per_particle(const Params& p) {
   b += 2 * kI + kV + 4 * kI;
   if (p.ship.enabled)  // HullContactScratch: force, yaw, count, tri and fn of its one contact
     b += kV + kD + kU8 + kI + kF;
-  if (sleeping(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start (i32); the
+  if (sleep_applies(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start (i32); the
     b += 2 * kU8 + 2.0 + kI + kD;  // buoyancy potential kept for a sleeping sphere (double)
   return b;
 }
@@ -96,7 +93,7 @@ MemoryEstimate estimate_memory(const Params& p) {
   double per_particle = bytes_per_particle(p);
   if (!p.contact.enabled) per_particle -= 2 * kI + kV + 4 * kI;
   // Sleeping ice lists each sphere's bonds: two i32 per bond.
-  const double per_bond = bytes_per_bond() + (sleeping(p) ? 2 * kI : 0);
+  const double per_bond = bytes_per_bond() + (sleep_applies(p) ? 2 * kI : 0);
   e.bytes = n * per_particle + nb * per_bond + np * bytes_per_pair();
   return e;
 }

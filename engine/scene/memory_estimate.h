@@ -38,7 +38,6 @@ struct MemoryEstimate {
 double bytes_per_particle_state();                // Particles only
 double bytes_per_bond_state();                    // Bonds only
 double bytes_per_particle(const Params& params);  // everything charged per particle
-bool sleeping(const Params& params);              // sleeping ice is in use (sim/sleep.h)
 double bytes_per_bond();                          // everything charged per bond
 double bytes_per_pair();                  // one contact pair (PairList + CellGrid + incidence)
 constexpr double kPairsPerParticle = 13;  // capacity provisioned for contact pairs

@@ -171,8 +171,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 
   m.breaks.reserve(m.B.size());  // every bond breaks at most once: no growth inside a step
   m.pairs.skin = 0.1 * m.cover.diameter;
-  // Sleeping ice: judged by the hull, so only in a scene with one.
-  m.use_sleep = m.p.run.sleep && m.use_hull;
+  m.use_sleep = sleep_applies(m.p);
   if (m.use_sleep) {
     SleepRules& r = m.sleep_rules;
     r.speed = m.p.run.sleep_speed;

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/params.h"
 #include "core/state.h"
 #include "core/vec3.h"
 
@@ -32,6 +33,12 @@ namespace icedem {
 
 struct PairList;
 struct ShipPose;
+
+// Whether a scene's ice may sleep: run.sleep, in a scene with a ship (the hull is the
+// disturbance the rules judge by; the laboratory's specimens never sleep).
+inline bool sleep_applies(const Params& p) {
+  return p.run.sleep && p.ship.enabled;
+}
 
 // Simulated time between sleep checks (s), and the checks a quiet window holds.
 constexpr double kSleepCheckInterval = 0.01;
