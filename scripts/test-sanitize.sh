@@ -6,6 +6,8 @@
 # (tests/sanitizer/lsan-gl-drivers.supp, set by tests/CMakeLists.txt), and leak checking is off
 # for the window binary alone (tests/render/test_gui.cpp says why). Debian's ImGui GL loader is
 # built without UBSan's bounds check (app/render/CMakeLists.txt says why).
+# Seven long runs are left to the normal build, each named with the sibling test through which
+# the sanitizers see its code, in tests/sanitizer/normal-build-only.txt; the pass fits in CI.
 # ICEDEM_TEST_SHORT=1 makes the three longest run-based tests (the energy budget pair and the
 # determinism test) simulate less time, with the same assertions, and the virtual laboratory's
 # and calibration's longest tests run fewer cases (fewer layers, no random packing, which
@@ -21,4 +23,8 @@ cmake --build build-asan -j"$jobs"
 cd build-asan
 export OMP_NUM_THREADS=1
 export ICEDEM_TEST_SHORT=1
-ctest --output-on-failure -j"$jobs"
+# The names in normal-build-only.txt, as one anchored regular expression for ctest -E (a
+# parameterised test's name is followed by " # GetParam() = ...").
+skip=$(sed -e 's/#.*//' -e 's/[[:space:]]*$//' -e '/^$/d' -e 's/[.]/\\./g' \
+  ../tests/sanitizer/normal-build-only.txt | paste -sd'|')
+ctest --output-on-failure -j"$jobs" -E "^($skip)( |$)"
