@@ -31,7 +31,8 @@ namespace fs = std::filesystem;
 
 constexpr double kSpeed = 1e-3;  // m/s, the rest speed of these tests
 
-// A floating lattice of 8 x 4 spheres of 0.25 m in one layer, with its bonds, at rest.
+// A floating lattice of 8 x 4 spheres of 0.25 m in one layer (or `length` / 0.25 x 4), with
+// its bonds, at rest.
 struct Lattice {
   Params p;
   Particles P;
@@ -39,8 +40,8 @@ struct Lattice {
   SleepRules rules;
   SleepState s;
   PairList none;  // no contact list: the bonds alone link the spheres
-  Lattice() {
-    p.ice.length = 2, p.ice.width = 1, p.ice.thickness = 0.25, p.ice.particle_diameter = 0.25;
+  explicit Lattice(double length = 2) {
+    p.ice.length = length, p.ice.width = 1, p.ice.thickness = 0.25, p.ice.particle_diameter = 0.25;
     build_ice_cover(p, P, B);
     block_bonds(B, P.size());
     bond_types(P, B, p.bond);
@@ -51,6 +52,7 @@ struct Lattice {
   int n() const { return P.size(); }
   void wake_by_hand(int k) {
     if (s.asleep[k]) s.asleep[k] = 0, ++s.awake;
+    list_awake(s);
   }
   int asleep() const {
     int k = 0;
@@ -179,7 +181,8 @@ TEST(BondForces, SkipsABondBetweenSleepingSpheresKeepingItsForceAndCountingItsEn
   const std::vector<Vec3> fs = L.B.fs;
   const std::vector<Vec3> force = L.P.force;
   const std::vector<uint8_t> all(L.n(), 1);
-  const BondStepResult skipped = bond_forces(L.P, L.B, L.p.bond, dt, dt, all.data());
+  const RestingBonds rest{all.data()};
+  const BondStepResult skipped = bond_forces(L.P, L.B, L.p.bond, dt, dt, &rest);
   EXPECT_EQ(skipped.stored, first.stored);  // the same terms, added in the same order
   EXPECT_EQ(skipped.work, 0.0);
   EXPECT_EQ(skipped.dissipated, 0.0);
@@ -188,6 +191,94 @@ TEST(BondForces, SkipsABondBetweenSleepingSpheresKeepingItsForceAndCountingItsEn
   // Computing them again at rest gives the same energy: the skip lost nothing.
   for (int i = 0; i < L.n(); ++i) L.P.force[i] = L.P.torque[i] = Vec3{};
   EXPECT_EQ(bond_forces(L.P, L.B, L.p.bond, dt, 2 * dt).stored, first.stored);
+}
+
+// The per-sphere passes visit the awake spheres by their list: it must hold every awake
+// sphere, once, in ascending order (the order the sums take without sleeping), after spheres
+// fell asleep and after some woke.
+TEST(ListAwake, TheListHoldsEveryAwakeSphereOnceInAscendingOrder) {
+  Lattice L;
+  auto expected = [&] {
+    std::vector<int32_t> e;
+    for (int i = 0; i < L.n(); ++i)
+      if (!L.s.asleep[i]) e.push_back(i);
+    return e;
+  };
+  EXPECT_EQ(L.s.awake_list, expected()) << "at the start every sphere is awake";
+  EXPECT_EQ(static_cast<int>(L.s.awake_list.size()), L.n());
+  const int held = 17;
+  L.P.vel[held] = Vec3{2 * kSpeed, 0, 0};  // keeps itself awake, and wakes its neighbours
+  for (int c = 0; c < kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, nullptr, L.s);
+  ASSERT_GT(L.asleep(), 0);
+  EXPECT_EQ(L.s.awake_list, expected()) << "after the sleep pass";
+  EXPECT_EQ(static_cast<int>(L.s.awake_list.size()), L.s.awake);
+  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);  // the next ring wakes
+  EXPECT_EQ(L.s.awake_list, expected()) << "after the wake pass";
+  EXPECT_EQ(static_cast<int>(L.s.awake_list.size()), L.s.awake);
+}
+
+// A run of kRestingRun bonds is skipped at once when every unbroken bond of it joins two
+// sleeping spheres. Its marks must be what the sleep state gives, also after a wake unmarked
+// the woken spheres' runs, and the bond loop must then count the energy the bonds hold and add
+// no force: the same step as with every run computed bond by bond.
+TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopLosesNothing) {
+  Lattice L(16);  // 64 x 4 spheres: several runs of bonds
+  const int runs = static_cast<int>(L.s.run_rests.size());
+  ASSERT_GE(runs, 4);
+  for (int i = 0; i < L.n(); ++i) L.P.pos[i].x *= 1.0001;  // strained at rest: energy in the bonds
+  const double dt = 1e-5;
+  const BondStepResult strained = bond_forces(L.P, L.B, L.p.bond, dt, 0);
+  ASSERT_GT(strained.stored, 0);
+  // Every sphere asleep but one near the middle of the sheet, and one bond broken.
+  std::fill(L.s.asleep.begin(), L.s.asleep.end(), 1);
+  const int mover = L.n() / 2;
+  L.s.asleep[mover] = 0;
+  L.s.awake = 1;
+  list_awake(L.s);
+  const int cut = 5;
+  L.B.state[cut] = kBroken;
+  rest_bond_runs(L.B, L.s);
+  auto fresh = [&] {  // the marks from the state alone, bond by bond
+    std::vector<uint8_t> m(runs, 1);
+    for (int b = 0; b < L.B.size(); ++b)
+      if (L.B.state[b] != kBroken && !(L.s.asleep[L.B.i[b]] && L.s.asleep[L.B.j[b]]))
+        m[b / kRestingRun] = 0;
+    return m;
+  };
+  EXPECT_EQ(L.s.run_rests, fresh());
+  int resting = 0;
+  for (int r = 0; r < runs; ++r) {
+    if (!L.s.run_rests[r]) continue;
+    ++resting;
+    double e = 0;
+    for (int b = r * kRestingRun; b < std::min(L.B.size(), (r + 1) * kRestingRun); ++b)
+      if (L.B.state[b] != kBroken) e += L.B.energy0[b];
+    EXPECT_EQ(L.s.run_energy[r], e) << "run " << r;
+  }
+  EXPECT_GT(resting, 0);
+  EXPECT_LT(resting, runs) << "the mover's runs do not rest";
+  // The mover starts to move: its neighbours wake, and their runs are unmarked.
+  L.P.vel[mover] = Vec3{2 * kSpeed, 0, 0};
+  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);
+  EXPECT_EQ(L.s.run_rests, fresh()) << "after the wake";
+  // The bond loop with the runs against the same loop bond by bond.
+  const RestingBonds by_bond{L.s.asleep.data()};
+  const RestingBonds by_run = resting_bonds(L.s);
+  const std::vector<Vec3> fs0 = L.B.fs, ms0 = L.B.ms;
+  const std::vector<double> mn0 = L.B.mn;
+  BondStepResult r[2];
+  std::vector<Vec3> force[2];
+  for (int k = 0; k < 2; ++k) {
+    L.B.fs = fs0, L.B.ms = ms0, L.B.mn = mn0;
+    for (int i = 0; i < L.n(); ++i) L.P.force[i] = L.P.torque[i] = Vec3{};
+    r[k] = bond_forces(L.P, L.B, L.p.bond, dt, dt, k == 0 ? &by_bond : &by_run);
+    force[k] = L.P.force;
+  }
+  // The same terms, grouped by run: equal to the last few bits of the sum.
+  EXPECT_NEAR(r[1].stored, r[0].stored, 1e-12 * r[0].stored);
+  EXPECT_EQ(r[1].work, r[0].work);
+  EXPECT_EQ(r[1].dissipated, r[0].dissipated);
+  EXPECT_EQ(std::memcmp(force[1].data(), force[0].data(), force[0].size() * sizeof(Vec3)), 0);
 }
 
 // A cover of 24 m x 6 m ahead of the 10 m hull, 2 m from its stem. It starts at rest at its

@@ -13,6 +13,16 @@ enum ParticleFlag : uint8_t {
   kFixed = 2,     // does not move (clamped supports in tests and demonstrations)
 };
 
+// The spheres a per-sphere pass visits: the `count` listed ones in ascending order (sleeping
+// ice's awake spheres, sim/sleep.h), or with a null index every sphere, 0 .. n - 1 (a pass
+// given the default SphereSet{} takes n from the particles).
+struct SphereSet {
+  const int32_t* index = nullptr;
+  int count = 0;
+  int size(int n) const { return index ? count : n; }
+  int operator[](int k) const { return index ? index[k] : k; }
+};
+
 // Spheres of ice. n = number of particles.
 // (a table of type, name, meaning (unit) and length: kept as aligned by hand)
 // clang-format off

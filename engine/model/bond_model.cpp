@@ -143,7 +143,7 @@ struct alignas(64) BondLanes {
 
 ICEDEM_HOT_LOOP
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
-                           const uint8_t* asleep, int lanes) {
+                           const RestingBonds* rest, int lanes) {
   if (lanes < 1 || lanes > kBondLanes) lanes = kBondLanes;
   const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);
@@ -154,6 +154,9 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
   int broke = 0;
   // A cover of equal spheres has one bond type: its constants then fill the lanes once.
   const bool one_type = B.types.size() == 1;
+  const uint8_t* asleep = rest ? rest->asleep : nullptr;
+  const uint8_t* run_rests = rest ? rest->run_rests : nullptr;
+  const double* run_energy = rest ? rest->run_energy : nullptr;
 #pragma omp parallel reduction(+ : dissipated, work, stored, broke)
   {
     BondLanes c;
@@ -353,7 +356,14 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
 #pragma omp for schedule(static)
       for (int k = parity; k < blocks; k += 2) {
         int count = 0;
-        for (int b = B.block_start[k]; b < B.block_start[k + 1]; ++b) {
+        const int end = B.block_start[k + 1];
+        for (int b = B.block_start[k]; b < end; ++b) {
+          if (run_rests && b % kRestingRun == 0 && b + kRestingRun <= end &&
+              run_rests[b / kRestingRun]) {  // a whole run at rest
+            stored += run_energy[b / kRestingRun];
+            b += kRestingRun - 1;
+            continue;
+          }
           if (B.state[b] == kBroken) continue;
           if (asleep && asleep[B.i[b]] && asleep[B.j[b]]) {
             stored += B.energy0[b];  // intact (sleeping ends have no damaged bond), unchanged

@@ -155,14 +155,19 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
       const int i = pi[q], j = pj[q];
       const Vec3 d = pos[j] - pos[i];
       const double dist2 = norm2(d), rsum = radius[i] + radius[j];
-      if (dist2 >= rsum * rsum || dist2 == 0) {
-        L.shear[q] = Vec3{};
-        L.f_on_i[q] = L.lever_torque[q] = Vec3{};
+      const bool apart = dist2 >= rsum * rsum || dist2 == 0;
+      if (asleep && asleep[i] && asleep[j]) {
+        // At rest: the spring holds what it held, and a pair apart was emptied when it parted
+        // (or listed empty since), so nothing of it is written.
+        if (!apart) {
+          const double overlap = rsum - std::sqrt(dist2);
+          elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
+        }
         continue;
       }
-      if (asleep && asleep[i] && asleep[j]) {  // at rest: the spring holds what it held
-        const double overlap = rsum - std::sqrt(dist2);
-        elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
+      if (apart) {
+        L.shear[q] = Vec3{};
+        L.f_on_i[q] = L.lever_torque[q] = Vec3{};
         continue;
       }
       c.pair[count++] = q;

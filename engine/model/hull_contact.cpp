@@ -255,14 +255,14 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
 
 HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const ShipPose& pose,
                                    const WallParams& wp, bool clamp_normal, double dt,
-                                   HullContactScratch& s, const uint8_t* asleep) {
-  const int n = P.size();
+                                   HullContactScratch& s, SphereSet only) {
+  const int n = only.size(P.size());
   const double zeta = damping_ratio(wp.restitution);
   const Mat3& R = pose.rot;
   double work = 0, dissipated = 0, elastic = 0, particle_work = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work, dissipated, elastic, particle_work)
-  for (int i = 0; i < n; ++i) {
-    if (asleep && asleep[i]) continue;  // emptied when it fell asleep outside the zone
+  for (int k = 0; k < n; ++k) {
+    const int i = only[k];  // a sphere not listed (asleep) was emptied outside the hull's zone
     s.count[i] = 0;
     s.force[i] = Vec3{};
     s.moment[i] = Vec3{};

@@ -82,10 +82,11 @@ struct HullStepResult {
 
 // Adds hull contact forces to P.force / P.torque and records each particle's load on the
 // hull in `s`. Thread-parallel over particles; each thread writes only its particles.
-// `asleep` (per particle, or null): sleeping spheres are skipped; they lie outside the hull's
-// zone (sim/sleep.h), so none touches the hull, and their entries of `s` stay empty.
+// `only`: the spheres to look at (every one by default; with sleeping ice the awake ones).
+// The others lie outside the hull's zone (sim/sleep.h), so none touches the hull, and their
+// entries of `s` stay empty.
 HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const ShipPose& pose,
                                    const WallParams& wp, bool clamp_normal, double dt,
-                                   HullContactScratch& s, const uint8_t* asleep = nullptr);
+                                   HullContactScratch& s, SphereSet only = {});
 
 }  // namespace icedem

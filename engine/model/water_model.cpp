@@ -5,16 +5,13 @@
 namespace icedem {
 
 WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, double dt,
-                             const uint8_t* asleep, double* potential) {
-  const int n = P.size();
+                             SphereSet only, double* potential) {
   const Vec3 current{wp.current_x, wp.current_y, 0};
   double dissipated = 0, work = 0, stored = 0;
+  const int n = only.size(P.size());
 #pragma omp parallel for schedule(static) reduction(+ : dissipated, work, stored)
-  for (int i = 0; i < n; ++i) {
-    if (asleep && asleep[i]) {
-      stored += potential[i];
-      continue;
-    }
+  for (int k = 0; k < n; ++k) {
+    const int i = only[k];
     if (potential) potential[i] = 0;
     const double r = P.radius[i];
     const double z = P.pos[i].z - wp.level, c = P.cell_height[i];

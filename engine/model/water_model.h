@@ -15,10 +15,10 @@ struct WaterStepResult {
 // Adds buoyancy rho_w g V_sub (up) of the ice each particle stands for (model/buoyancy.h), drag
 // -1/2 rho_w C_d A f |u| u with u the velocity relative to the current and f = V_sub / V, and the
 // drag torque -C_r rho_w r^5 f |w| w.
-// `asleep` and `potential` (per particle, or null; sim/sleep.h): an awake sphere keeps its
-// buoyancy potential (J) in `potential`; a sleeping one is skipped, standing still, and counts
-// the potential it kept when it fell asleep.
+// `only`: the spheres to act on (every one by default; with sleeping ice the awake ones,
+// sim/sleep.h). `potential` (per particle, or null): each sphere acted on keeps its buoyancy
+// potential (J) there; a sleeping one's stays what it was, and the caller counts it.
 WaterStepResult water_forces(Particles& P, const WaterParams& wp, double gravity, double dt,
-                             const uint8_t* asleep = nullptr, double* potential = nullptr);
+                             SphereSet only = {}, double* potential = nullptr);
 
 }  // namespace icedem

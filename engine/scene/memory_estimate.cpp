@@ -49,8 +49,8 @@ double bytes_per_particle(const Params& p) {
   b += 2 * kI + kV + 4 * kI;
   if (p.ship.enabled)  // HullContactScratch: force, yaw, count, tri and fn of its one contact
     b += kV + kD + kU8 + kI + kF;
-  if (sleep_applies(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start (i32); the
-    b += 2 * kU8 + 2.0 + kI + kD;  // buoyancy potential kept for a sleeping sphere (double)
+  if (sleep_applies(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start, awake_list
+    b += 2 * kU8 + 2.0 + 2 * kI + kD;  // (i32); the buoyancy potential kept (double)
   return b;
 }
 
@@ -92,8 +92,10 @@ MemoryEstimate estimate_memory(const Params& p) {
   e.pairs = saturate(np);
   double per_particle = bytes_per_particle(p);
   if (!p.contact.enabled) per_particle -= 2 * kI + kV + 4 * kI;
-  // Sleeping ice lists each sphere's bonds: two i32 per bond.
-  const double per_bond = bytes_per_bond() + (sleep_applies(p) ? 2 * kI : 0);
+  // Sleeping ice lists each sphere's bonds (two i32 per bond) and marks the runs of bonds at
+  // rest (a u8 and a double per run of kRestingRun).
+  const double per_bond =
+      bytes_per_bond() + (sleep_applies(p) ? 2 * kI + (kU8 + kD) / kRestingRun : 0);
   e.bytes = n * per_particle + nb * per_bond + np * bytes_per_pair();
   return e;
 }

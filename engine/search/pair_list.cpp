@@ -5,14 +5,18 @@
 
 namespace icedem {
 
-bool pair_list_stale(const Particles& P, const PairList& L) {
+bool pair_list_stale(const Particles& P, const PairList& L, const SphereSet* moved) {
   const int n = P.size();
   if (static_cast<int>(L.pos_at_build.size()) != n) return true;
+  const SphereSet set = moved ? *moved : SphereSet{};
   const double lim2 = 0.25 * L.skin * L.skin;
   int stale = 0;
+  const int count = set.size(n);
 #pragma omp parallel for schedule(static) reduction(| : stale)
-  for (int k = 0; k < n; ++k)
-    if (!(norm2(P.pos[k] - L.pos_at_build[k]) <= lim2)) stale |= 1;  // NaN counts as moved
+  for (int k = 0; k < count; ++k) {
+    const int i = set[k];
+    if (!(norm2(P.pos[i] - L.pos_at_build[i]) <= lim2)) stale |= 1;  // NaN counts as moved
+  }
   return stale != 0;
 }
 

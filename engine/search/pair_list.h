@@ -34,8 +34,9 @@ struct CellGrid {
   std::vector<Vec3> new_shear;
 };
 
-// True when some particle moved more than skin/2 since the last build.
-bool pair_list_stale(const Particles& P, const PairList& L);
+// True when some particle moved more than skin/2 since the last build. `moved`: the spheres
+// that moved since the last check (null: any may have); the others stand where they stood.
+bool pair_list_stale(const Particles& P, const PairList& L, const SphereSet* moved = nullptr);
 
 // Rebuilds the list: every pair within r_i + r_j + skin, keeping the shear history of pairs
 // that were already listed.

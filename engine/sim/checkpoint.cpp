@@ -155,6 +155,11 @@ void Simulation::load(ByteReader& r) {
   m.sleep.awake = r.pod<int>();
   m.sleep.awake_sum = r.pod<double>();
   m.sleep.steps = r.pod<long long>();
+  if (m.use_sleep) {  // derived from what was read: the awake list, the bonds at rest, the sums
+    list_awake(m.sleep);
+    rest_bond_runs(m.B, m.sleep);
+    m.sum_sleepers();
+  }
 }
 
 }  // namespace icedem

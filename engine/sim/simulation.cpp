@@ -181,6 +181,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     r.check_every = std::max(1, static_cast<int>(std::lround(kSleepCheckInterval / m.dt)));
     init_sleep(m.sleep, m.B, n);
     m.water_potential.assign(n, 0);
+    m.sum_sleepers();
   }
   m.compute_forces();
   m.close_books(m.kick(0), true);
@@ -188,13 +189,23 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 
 Simulation::~Simulation() = default;
 
-double Simulation::Impl::kick(double h) {
+void Simulation::Impl::sum_sleepers() {
   const int n = P.size();
-  const uint8_t* zz = asleep();
+  const double g = p.run.gravity, lvl = p.water.level;
+  double grav = 0, water = 0;
+  for (int i = 0; i < n; ++i)
+    if (sleep.asleep[i]) grav += P.mass[i] * g * (P.pos[i].z - lvl), water += water_potential[i];
+  sleeping_gravity = grav, sleeping_water = water;
+}
+
+// A sleeping sphere is at rest: it adds nothing to the kinetic energy, and is not visited.
+double Simulation::Impl::kick(double h) {
+  const SphereSet mv = movers();
   double kinetic = 0;
 #pragma omp parallel for schedule(static) reduction(+ : kinetic)
-  for (int i = 0; i < n; ++i) {
-    if (!(P.flags[i] & kFixed) && !(zz && zz[i])) {
+  for (int k = 0; k < mv.count; ++k) {
+    const int i = mv[k];
+    if (!(P.flags[i] & kFixed)) {
       P.vel[i] += P.force[i] * (h / P.mass[i]);
       P.omega[i] += P.torque[i] * (h / P.inertia[i]);
     }
@@ -225,7 +236,7 @@ void Simulation::Impl::close_books(double kinetic, bool first) {
 }
 
 void Simulation::Impl::compute_forces() {
-  const int n = P.size();
+  const SphereSet mv = movers();
   const double g = p.run.gravity;
   double diss = 0;
   // Books one part's stored energy, dissipation and work on the spheres in this step.
@@ -246,17 +257,19 @@ void Simulation::Impl::compute_forces() {
     double gravity_work = 0, gravity_stored = 0;
     const double lvl = p.water.level;
 #pragma omp parallel for schedule(static) reduction(+ : gravity_work, gravity_stored)
-    for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < mv.count; ++k) {
+      const int i = mv[k];
       P.force[i] = Vec3{0, 0, -P.mass[i] * g};
       P.torque[i] = Vec3{};
       gravity_work -= P.mass[i] * g * P.vel[i].z;
       gravity_stored += P.mass[i] * g * (P.pos[i].z - lvl);
     }
-    book(LedgerPart::kGravity, gravity_stored, 0, gravity_work * dt);
+    book(LedgerPart::kGravity, gravity_stored + sleeping_gravity, 0, gravity_work * dt);
   }
   if (use_bonds) {
     ScopedTimer timer(timers, Part::kBonds);
-    const BondStepResult r = bond_forces(P, B, p.bond, dt, t, asleep());
+    const RestingBonds rest = use_sleep ? resting_bonds(sleep) : RestingBonds{};
+    const BondStepResult r = bond_forces(P, B, p.bond, dt, t, &rest);
     book(LedgerPart::kBonds, r.stored, r.dissipated, r.work);
     if (r.broke > 0) {
       for (int b = 0; b < B.size(); ++b)
@@ -272,7 +285,7 @@ void Simulation::Impl::compute_forces() {
   if (use_contacts) {
     {
       ScopedTimer timer(timers, Part::kNeighbour);
-      if (pair_list_stale(P, pairs)) build_pair_list(P, pairs, grid);
+      if (pair_list_stale(P, pairs, &mv)) build_pair_list(P, pairs, grid);
     }
     ScopedTimer timer(timers, Part::kContacts);
     const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, asleep());
@@ -280,10 +293,9 @@ void Simulation::Impl::compute_forces() {
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
     // their own radius times its n x f_t as torque. A sleeping sphere's force is not used.
-    const uint8_t* zz = asleep();
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      if (zz && zz[i]) continue;
+    for (int k = 0; k < mv.count; ++k) {
+      const int i = mv[k];
       Vec3 f = P.force[i], lever{};
       for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
         const int q = pairs.incidence.item[e];
@@ -300,8 +312,8 @@ void Simulation::Impl::compute_forces() {
   if (use_water) {
     ScopedTimer timer(timers, Part::kWater);
     const WaterStepResult r =
-        water_forces(P, p.water, g, dt, asleep(), use_sleep ? water_potential.data() : nullptr);
-    book(LedgerPart::kWater, r.stored, r.dissipated, r.work);
+        water_forces(P, p.water, g, dt, mv, use_sleep ? water_potential.data() : nullptr);
+    book(LedgerPart::kWater, r.stored + sleeping_water, r.dissipated, r.work);
   }
   if (use_boundary) {
     ScopedTimer timer(timers, Part::kBoundary);
@@ -313,7 +325,7 @@ void Simulation::Impl::compute_forces() {
     ScopedTimer timer(timers, Part::kHull);
     const ShipPose sp = pose(t);
     const HullStepResult r =
-        hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs, asleep());
+        hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs, mv);
     hull_work += r.work;
     hull_step_work = r.work;
     book(LedgerPart::kHull, r.elastic, r.dissipated, r.particle_work);
@@ -328,7 +340,8 @@ void Simulation::Impl::compute_forces() {
     Vec3 fw{}, moment{};
     for (double& v : load.resistance_by_region) v = 0;
     for (double& v : load.resistance_by_state) v = 0;
-    for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < mv.count; ++k) {  // a sleeping sphere, outside the hull's zone, has none
+      const int i = mv[k];
       if (hs.count[i] == 0) continue;
       // This sphere's share of the resistance, -(force along the heading), by component.
       const double share = -transpose_times(sp.rot, hs.force[i]).x;
@@ -365,12 +378,12 @@ void Simulation::Impl::compute_forces() {
 
 void Simulation::step() {
   Impl& m = *impl_;
-  const int n = m.P.size();
   {
     ScopedTimer timer(m.timers, Part::kIntegrate);
     m.kick(0.5 * m.dt);
+    const SphereSet mv = m.movers();
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) m.P.pos[i] += m.P.vel[i] * m.dt;
+    for (int k = 0; k < mv.count; ++k) m.P.pos[mv[k]] += m.P.vel[mv[k]] * m.dt;
     if (m.free_hull) {  // the hull by the same velocity Verlet, with the forces of last step
       kick(m.body, m.hb, 0.5 * m.dt);
       drift(m.body, m.hb, m.dt);
@@ -381,7 +394,7 @@ void Simulation::step() {
   if (m.use_sleep) {  // what reached a sleeping sphere wakes it before its forces are due
     ScopedTimer timer(m.timers, Part::kSleep);
     const ShipPose sp = m.pose(m.t);
-    wake_pass(m.P, m.B, m.pairs, m.sleep_rules, &sp, m.sleep);
+    if (wake_pass(m.P, m.B, m.pairs, m.sleep_rules, &sp, m.sleep) > 0) m.sum_sleepers();
   }
   m.compute_forces();
   {
@@ -393,9 +406,11 @@ void Simulation::step() {
     ScopedTimer timer(m.timers, Part::kSleep);
     const ShipPose sp = m.pose(m.t);
     // The kinetic energy of the spheres stopped: dissipated, and out of the motion's books.
+    const int awake = m.sleep.awake;
     const double stopped = sleep_pass(m.P, m.B, m.sleep_rules, &sp, m.sleep);
     m.dissipated += stopped;
     m.last_stored[kLedgerParts] -= stopped;
+    if (m.sleep.awake != awake) m.sum_sleepers();
   }
 }
 

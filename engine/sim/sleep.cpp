@@ -1,5 +1,6 @@
 #include "sim/sleep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/mat3.h"
@@ -59,9 +60,41 @@ void init_sleep(SleepState& s, const Bonds& B, int n) {
   s.bond_of.assign(2 * static_cast<size_t>(nb), 0);
   std::vector<int32_t> fill(s.bond_start.begin(), s.bond_start.end() - 1);
   for (int b = 0; b < nb; ++b) s.bond_of[fill[B.i[b]]++] = b, s.bond_of[fill[B.j[b]]++] = b;
+  const size_t runs = static_cast<size_t>((nb + kRestingRun - 1) / kRestingRun);
+  s.run_rests.assign(runs, 0);
+  s.run_energy.assign(runs, 0);
   s.awake = n;
+  s.awake_list.reserve(n);
+  list_awake(s);
   s.awake_sum = 0;
   s.steps = 0;
+}
+
+void list_awake(SleepState& s) {
+  const int n = static_cast<int>(s.asleep.size());
+  s.awake_list.resize(static_cast<size_t>(s.awake));  // within the room init_sleep reserved
+  int32_t* out = s.awake_list.data();
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    if (!s.asleep[i]) out[k++] = i;
+}
+
+void rest_bond_runs(const Bonds& B, SleepState& s) {
+  const int nb = B.size(), runs = static_cast<int>(s.run_rests.size());
+  const uint8_t* asleep = s.asleep.data();
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < runs; ++r) {
+    const int end = std::min(nb, (r + 1) * kRestingRun);
+    bool rests = true;
+    double e = 0;
+    for (int b = r * kRestingRun; rests && b < end; ++b) {
+      if (B.state[b] == kBroken) continue;
+      rests = asleep[B.i[b]] && asleep[B.j[b]];
+      e += B.energy0[b];  // in bond order, as bond_forces adds a sleeping bond's
+    }
+    s.run_rests[r] = rests;
+    s.run_energy[r] = rests ? e : 0;
+  }
 }
 
 int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
@@ -90,9 +123,12 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
   } else {
     // Each disturbing sphere marks its sleeping neighbours. Several may mark the same one:
     // each writes 1, atomically, so the marks do not depend on the threads' order.
+    const int32_t* awake = s.awake_list.data();
+    const int na = static_cast<int>(s.awake_list.size());
 #pragma omp parallel for schedule(static)
-    for (int j = 0; j < n; ++j) {
-      if (asleep[j] || !disturbs(P, j, v2)) continue;
+    for (int a = 0; a < na; ++a) {
+      const int j = awake[a];
+      if (!disturbs(P, j, v2)) continue;
       for_each_neighbour(B, L, s, j, [&](int k) {
         if (asleep[k]) {
 #pragma omp atomic write
@@ -108,10 +144,16 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
     if (wake[i] || P.broken[i] > 0 || in_hull_zone(r, pose, P.pos[i])) {
       s.asleep[i] = 0, s.quiet[i] = 0;
       ++woken;
+      for (int e = s.bond_start[i]; e < s.bond_start[i + 1]; ++e) {  // its bonds' runs move
+        uint8_t& run = s.run_rests[s.bond_of[e] / kRestingRun];
+#pragma omp atomic write
+        run = 0;
+      }
     }
     wake[i] = 0;
   }
   s.awake += woken;
+  if (woken > 0) list_awake(s);
   s.awake_sum += static_cast<double>(s.awake) / n;
   return woken;
 }
@@ -148,6 +190,7 @@ double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipP
     ++fell;
   }
   s.awake -= fell;
+  if (fell > 0) list_awake(s), rest_bond_runs(B, s);
   return removed;
 }
 

@@ -12,7 +12,10 @@
 // It then stands still (its velocity and spin are set to zero; that kinetic energy, below
 // m v_s^2 / 2 each, goes to the dissipated books). A bond or a contact between two sleeping
 // spheres is skipped: neither end moves, so its forces stay what they were, and its stored
-// energy is counted as it was.
+// energy is counted as it was. The per-sphere passes (integration, gathering, water, hull)
+// visit the awake spheres alone, by a list of them kept in ascending order, so a sleeping
+// sphere costs the step almost nothing; its own force and torque are then not kept (they hold
+// partial sums, and nothing reads them until it wakes and its forces are computed afresh).
 //
 // A sleeping sphere wakes, before the forces of the step are computed, when
 //  - a bonded neighbour or a listed contact neighbour (within the pair list's skin) moves
@@ -28,6 +31,7 @@
 #include "core/params.h"
 #include "core/state.h"
 #include "core/vec3.h"
+#include "model/bond_model.h"
 
 namespace icedem {
 
@@ -63,6 +67,9 @@ struct SleepState {
   std::vector<uint16_t> quiet;      // consecutive sleep checks it passed                     n
   std::vector<int32_t> bond_start;  // bonds of particle p: [bond_start[p], bond_start[p+1])  n + 1
   std::vector<int32_t> bond_of;     // bond index                                             2 nb
+  std::vector<int32_t> awake_list;  // the awake spheres, ascending (list_awake)               <= n
+  std::vector<uint8_t> run_rests;   // per run of kRestingRun bonds: 1 = wholly at rest        runs
+  std::vector<double> run_energy;   // the run's stored energy when it came to rest (J)         runs
   int awake = 0;                    // spheres awake in the current step
   double awake_sum = 0;             // sum over the steps of awake / n
   long long steps = 0;              // steps counted in awake_sum
@@ -71,6 +78,27 @@ struct SleepState {
 
 // Sizes the state for n spheres, all awake, and lists each sphere's bonds.
 void init_sleep(SleepState& s, const Bonds& B, int n);
+
+// Lists the awake spheres in s.awake_list, ascending (the per-sphere passes' SphereSet). The
+// passes below keep it (and the runs of bonds at rest) current; a caller that changes
+// s.asleep itself calls it. Allocates nothing: the list's room is reserved by init_sleep.
+void list_awake(SleepState& s);
+
+// Marks the runs of bonds wholly at rest (every unbroken bond's two ends asleep) and sums each
+// one's stored energy; the sleep pass calls it when spheres fell asleep, and the wake pass
+// unmarks the runs of the bonds of every sphere it wakes, so the marks are always those the
+// sleep state gives.
+void rest_bond_runs(const Bonds& B, SleepState& s);
+
+// What bond_forces needs to skip the bonds at rest.
+inline RestingBonds resting_bonds(const SleepState& s) {
+  return {s.asleep.data(), s.run_rests.data(), s.run_energy.data()};
+}
+
+// The spheres a step moves: the awake ones.
+inline SphereSet awake_set(const SleepState& s) {
+  return {s.awake_list.data(), static_cast<int>(s.awake_list.size())};
+}
 
 // Wakes the sleeping spheres that something reached (see above); the pose is the hull's at the
 // step's time. Returns the number woken.
