@@ -18,6 +18,7 @@
 #include "geometry/ice_cover.h"
 #include "geometry/mesh.h"
 #include "model/bond_model.h"
+#include "model/contact_model.h"
 #include "model/hull_contact.h"
 #include "run_helpers.h"
 #include "search/pair_list.h"
@@ -181,7 +182,7 @@ TEST(BondForces, SkipsABondBetweenSleepingSpheresKeepingItsForceAndCountingItsEn
   const std::vector<Vec3> fs = L.B.fs;
   const std::vector<Vec3> force = L.P.force;
   const std::vector<uint8_t> all(L.n(), 1);
-  const RestingBonds rest{all.data()};
+  const RestingRuns rest{all.data()};
   const BondStepResult skipped = bond_forces(L.P, L.B, L.p.bond, dt, dt, &rest);
   EXPECT_EQ(skipped.stored, first.stored);  // the same terms, added in the same order
   EXPECT_EQ(skipped.work, 0.0);
@@ -262,8 +263,8 @@ TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopL
   ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);
   EXPECT_EQ(L.s.run_rests, fresh()) << "after the wake";
   // The bond loop with the runs against the same loop bond by bond.
-  const RestingBonds by_bond{L.s.asleep.data()};
-  const RestingBonds by_run = resting_bonds(L.s);
+  const RestingRuns by_bond{L.s.asleep.data()};
+  const RestingRuns by_run = resting_bonds(L.s);
   const std::vector<Vec3> fs0 = L.B.fs, ms0 = L.B.ms;
   const std::vector<double> mn0 = L.B.mn;
   BondStepResult r[2];
@@ -279,6 +280,66 @@ TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopL
   EXPECT_EQ(r[1].work, r[0].work);
   EXPECT_EQ(r[1].dissipated, r[0].dissipated);
   EXPECT_EQ(std::memcmp(force[1].data(), force[0].data(), force[0].size() * sizeof(Vec3)), 0);
+}
+
+// The same for the runs of listed contact pairs: a run rests when both spheres of every pair
+// of it sleep, its energy is what the loop counts pair by pair, a wake unmarks the woken
+// spheres' runs, and the contact loop by runs gives the forces of the loop pair by pair.
+TEST(RestContactRuns, ARunRestsWhenAllItsPairsJoinSleepersAWakeUnmarksItAndTheLoopLosesNothing) {
+  Lattice L(16);
+  for (int i = 0; i < L.n(); ++i) L.P.pos[i].x *= 0.9999;  // pressed together: pairs overlap
+  PairList pairs;
+  pairs.skin = 0.025;
+  CellGrid grid;
+  build_pair_list(L.P, pairs, grid);
+  const int runs = (pairs.size() + kRestingRun - 1) / kRestingRun;
+  ASSERT_GE(runs, 4);
+  std::fill(L.s.asleep.begin(), L.s.asleep.end(), 1);
+  const int mover = L.n() / 2;
+  L.s.asleep[mover] = 0;
+  L.s.awake = 1;
+  list_awake(L.s);
+  rest_contact_runs(L.P, pairs, L.p.contact, L.s.asleep.data(), L.s.pair_run_rests,
+                    L.s.pair_run_energy);
+  ASSERT_EQ(static_cast<int>(L.s.pair_run_rests.size()), runs);
+  auto fresh = [&] {
+    std::vector<uint8_t> m(runs, 1);
+    for (int q = 0; q < pairs.size(); ++q)
+      if (!(L.s.asleep[pairs.i[q]] && L.s.asleep[pairs.j[q]])) m[q / kRestingRun] = 0;
+    return m;
+  };
+  EXPECT_EQ(L.s.pair_run_rests, fresh());
+  // The per-pair loop's energy, every pair at rest (no run marks), against the runs' sums.
+  const std::vector<uint8_t> all(L.n(), 1);
+  const RestingRuns each{all.data()};
+  const double per_pair = contact_forces(L.P, pairs, L.p.contact, 1e-5, &each).elastic;
+  ASSERT_GT(per_pair, 0);
+  double resting = 0;
+  int marked = 0;
+  for (int r = 0; r < runs; ++r) resting += L.s.pair_run_energy[r], marked += L.s.pair_run_rests[r];
+  EXPECT_GT(marked, 0);
+  EXPECT_LT(marked, runs) << "the mover's runs do not rest";
+  EXPECT_LT(resting, per_pair);
+  // The mover wakes its neighbours, and their runs are unmarked.
+  L.P.vel[mover] = Vec3{2 * kSpeed, 0, 0};
+  ASSERT_GT(wake_pass(L.P, L.B, pairs, L.rules, nullptr, L.s), 0);
+  EXPECT_EQ(L.s.pair_run_rests, fresh()) << "after the wake";
+  // One step of the contact loop by runs against the loop pair by pair.
+  const PairList before = pairs;
+  const RestingRuns by_pair{L.s.asleep.data()};
+  const RestingRuns by_run = resting_pairs(L.s);
+  ContactStepResult r[2];
+  std::vector<Vec3> f_on_i[2];
+  for (int k = 0; k < 2; ++k) {
+    pairs = before;
+    r[k] = contact_forces(L.P, pairs, L.p.contact, 1e-5, k == 0 ? &by_pair : &by_run);
+    f_on_i[k] = pairs.f_on_i;
+  }
+  EXPECT_NEAR(r[1].elastic, r[0].elastic, 1e-12 * r[0].elastic);
+  EXPECT_EQ(r[1].work, r[0].work);
+  EXPECT_EQ(r[1].dissipated, r[0].dissipated);
+  EXPECT_EQ(r[1].active, r[0].active);
+  EXPECT_EQ(std::memcmp(f_on_i[1].data(), f_on_i[0].data(), f_on_i[0].size() * sizeof(Vec3)), 0);
 }
 
 // A cover of 24 m x 6 m ahead of the 10 m hull, 2 m from its stem. It starts at rest at its
@@ -388,7 +449,23 @@ TEST(SleepingIce, TheRunReportsTheActiveFractionAndRunSleepFalseTurnsItOff) {
   EXPECT_GT(fraction(on), 0.0);
   EXPECT_LT(fraction(on), 0.9);  // the cover sleeps from 0.2 s until the ship's wave at 1.6 s
   EXPECT_EQ(fraction(off), 1.0);
+  EXPECT_NE(on.find("\"sleep_speed\": 0.001"), std::string::npos) << "the scene's rest speed";
+  EXPECT_NE(off.find("\"sleep_speed\": null"), std::string::npos);
   fs::remove_all(d);
+}
+
+// The rest speed follows the loading: a tenth of the ship's speed, or of its heave speed for an
+// indenter that only moves down, unless the scene gives one.
+TEST(RestSpeed, IsATenthOfTheShipsSpeedOrHeaveSpeedUnlessTheSceneGivesIt) {
+  Params p;
+  p.ship.speed = 2.572;
+  EXPECT_DOUBLE_EQ(rest_speed(p), 0.2572);
+  p.ship.speed = -1.0;  // astern
+  EXPECT_DOUBLE_EQ(rest_speed(p), 0.1);
+  p.ship.speed = 0, p.ship.heave_speed = -0.15;  // the three-point bending demo's loader
+  EXPECT_DOUBLE_EQ(rest_speed(p), 0.015);
+  p.run.sleep_speed = 1e-3;
+  EXPECT_DOUBLE_EQ(rest_speed(p), 1e-3);
 }
 
 // Sleeping is decided from the state alone: one and two threads give the same bits, and a run

@@ -118,7 +118,8 @@ TEST(StudyCommand, SeedsFoldIntoOneCaseWhoseNoiseIsTheSpreadOfItsRealisations) {
       m[s] = nlohmann::json::parse(test::slurp(out / name / "summary.json"))["mean_resistance"];
     }
     const auto& row = c.rows[q];
-    EXPECT_NEAR(row[c.col("mean_resistance_N")], (m[0] + m[1]) / 2, 1e-8 * m[0]) << q;
+    const double mean = (m[0] + m[1]) / 2;  // to 9 digits: within 5e-9 of itself
+    EXPECT_NEAR(row[c.col("mean_resistance_N")], mean, 1e-8 * mean) << q;
     EXPECT_NEAR(row[c.col("mean_resistance_stderr_N")], std::abs(m[0] - m[1]) / 2, 1e-6 * m[0])
         << q;
   }

@@ -23,6 +23,18 @@ struct SphereSet {
   int operator[](int k) const { return index ? index[k] : k; }
 };
 
+// Bonds or contact pairs at rest (sim/sleep.h), for the loops that skip them: `asleep` per
+// particle (1 = asleep), and per run of kRestingRun consecutive bonds or pairs (run r holds
+// [r R, (r + 1) R)) `run_rests` (1 = every one of them joins two sleeping spheres) and
+// `run_energy`, the stored energy they hold (J). The runs may be null: then each bond or pair
+// is judged by its ends alone.
+constexpr int kRestingRun = 64;
+struct RestingRuns {
+  const uint8_t* asleep = nullptr;
+  const uint8_t* run_rests = nullptr;
+  const double* run_energy = nullptr;
+};
+
 // Spheres of ice. n = number of particles.
 // (a table of type, name, meaning (unit) and length: kept as aligned by hand)
 // clang-format off

@@ -143,7 +143,7 @@ struct alignas(64) BondLanes {
 
 ICEDEM_HOT_LOOP
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
-                           const RestingBonds* rest, int lanes) {
+                           const RestingRuns* rest, int lanes) {
   if (lanes < 1 || lanes > kBondLanes) lanes = kBondLanes;
   const int blocks = static_cast<int>(B.block_start.size()) - 1;
   const double mu = bond_ductility(bp);

@@ -22,19 +22,13 @@ struct BondStepResult {
 // The arithmetic runs on chunks of kBondLanes bonds (lane by lane, in vector instructions of
 // 2 to 8 lanes by the CPU); `lanes` < kBondLanes fills only that many lanes of each chunk (1: one
 // bond at a time, the results being bit for bit the same: tests).
-// `rest` (or null): bonds at rest (sim/sleep.h). A bond whose two ends are asleep is skipped,
-// its forces left as they were, and its stored energy counted as its last step left it. A run
-// of kRestingRun consecutive bonds (bonds [r R, (r + 1) R)) that is wholly at rest is skipped
-// at once, counting the energy it held when it came to rest.
+// `rest` (or null): bonds at rest (core/state.h RestingRuns, sim/sleep.h). A bond whose two
+// ends are asleep is skipped, its forces left as they were, and its stored energy counted as
+// its last step left it. A run of kRestingRun bonds wholly at rest (a broken bond counts as at
+// rest) is skipped at once, counting the energy it held when it came to rest.
 constexpr int kBondLanes = 8;
-constexpr int kRestingRun = 64;
-struct RestingBonds {
-  const uint8_t* asleep = nullptr;     // per particle: 1 = asleep
-  const uint8_t* run_rests = nullptr;  // per run (or null): 1 = every unbroken bond's ends sleep
-  const double* run_energy = nullptr;  // per run: the stored energy of its unbroken bonds (J)
-};
 BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double dt, double t,
-                           const RestingBonds* rest = nullptr, int lanes = kBondLanes);
+                           const RestingRuns* rest = nullptr, int lanes = kBondLanes);
 
 // Puts every bond's lower particle first (i < j), sorts the bonds by i (every per-bond
 // array; stable, so a lattice's bonds keep their order) and cuts them into blocks of

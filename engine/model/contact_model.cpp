@@ -1,5 +1,6 @@
 #include "model/contact_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/hot_loop.h"
@@ -31,7 +32,7 @@ struct alignas(64) ContactLanes {
 
 ICEDEM_HOT_LOOP
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt, const uint8_t* asleep, int lanes) {
+                                 double dt, const RestingRuns* rest, int lanes) {
   if (lanes < 1 || lanes > kContactLanes) lanes = kContactLanes;
   const int np = L.size();
   const double zeta = damping_ratio(cp.restitution);
@@ -40,6 +41,10 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
   const bool clamp = cp.clamp_normal;
   double dissipated = 0, elastic = 0, work = 0;
   int active = 0;
+  const uint8_t* asleep = rest ? rest->asleep : nullptr;
+  const uint8_t* run_rests = rest ? rest->run_rests : nullptr;
+  const double* run_energy = rest ? rest->run_energy : nullptr;
+  const int runs = (np + kRestingRun - 1) / kRestingRun;
 #pragma omp parallel reduction(+ : dissipated, elastic, work, active)
   {
     ContactLanes c;
@@ -148,10 +153,9 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     // Each thread takes its pairs in order (a static schedule gives it one run of them), in
     // chunks; the last, short chunk after the loop.
     int count = 0;
-#pragma omp for schedule(static)
-    for (int q = 0; q < np; ++q) {
-      // Most listed pairs are apart (within the skin only): they are settled here, and only
-      // the touching ones go into the lanes.
+    // Most listed pairs are apart (within the skin only): they are settled here, and only
+    // the touching ones go into the lanes.
+    auto visit = [&](int q) __attribute__((always_inline)) {
       const int i = pi[q], j = pj[q];
       const Vec3 d = pos[j] - pos[i];
       const double dist2 = norm2(d), rsum = radius[i] + radius[j];
@@ -163,19 +167,60 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
           const double overlap = rsum - std::sqrt(dist2);
           elastic += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
         }
-        continue;
+        return;
       }
       if (apart) {
         L.shear[q] = Vec3{};
         L.f_on_i[q] = L.lever_torque[q] = Vec3{};
-        continue;
+        return;
       }
       c.pair[count++] = q;
       if (count == lanes) run_chunk(count), count = 0;
+    };
+    if (!run_rests) {
+#pragma omp for schedule(static)
+      for (int q = 0; q < np; ++q) visit(q);
+    } else {  // by runs of pairs, each wholly at rest counted at once
+#pragma omp for schedule(static)
+      for (int r = 0; r < runs; ++r) {
+        if (run_rests[r]) {
+          elastic += run_energy[r];
+          continue;
+        }
+        const int end = std::min(np, (r + 1) * kRestingRun);
+        for (int q = r * kRestingRun; q < end; ++q) visit(q);
+      }
     }
     if (count > 0) run_chunk(count);
   }
   return {dissipated, elastic, work, active};
+}
+
+void rest_contact_runs(const Particles& P, const PairList& L, const ContactParams& cp,
+                       const uint8_t* asleep, std::vector<uint8_t>& rests,
+                       std::vector<double>& energy) {
+  const int np = L.size(), runs = (np + kRestingRun - 1) / kRestingRun;
+  rests.resize(static_cast<size_t>(runs));  // grows only past every earlier list's runs
+  energy.resize(static_cast<size_t>(runs));
+  const double kn = cp.kn, ks = cp.ks_ratio * cp.kn;
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < runs; ++r) {
+    const int end = std::min(np, (r + 1) * kRestingRun);
+    bool all = true;
+    double e = 0;
+    for (int q = r * kRestingRun; all && q < end; ++q) {
+      const int i = L.i[q], j = L.j[q];
+      all = asleep[i] && asleep[j];
+      const Vec3 d = P.pos[j] - P.pos[i];
+      const double dist2 = norm2(d), rsum = P.radius[i] + P.radius[j];
+      if (all && !(dist2 >= rsum * rsum || dist2 == 0)) {  // touching: as contact_forces counts it
+        const double overlap = rsum - std::sqrt(dist2);
+        e += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
+      }
+    }
+    rests[r] = all;
+    energy[r] = all ? e : 0;
+  }
 }
 
 }  // namespace icedem

@@ -26,11 +26,19 @@ struct ContactStepResult {
 // breaks under compression no contact force appears out of nothing. Thread-parallel.
 // The arithmetic runs on kContactLanes pairs at a time; `lanes` < kContactLanes fills only that
 // many lanes of each chunk (1: one pair at a time, with bit for bit the same results: tests).
-// `asleep` (per particle, or null): a pair of two sleeping spheres (sim/sleep.h) is skipped,
-// its force and spring left as they were, and its stored energy counted as they hold it.
+// `rest` (or null; core/state.h RestingRuns, sim/sleep.h): a pair of two sleeping spheres is
+// skipped, its force and spring left as they were, and its stored energy counted as they hold
+// it; a run of kRestingRun pairs wholly at rest is skipped at once, counting its energy.
 constexpr int kContactLanes = 8;
 ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactParams& cp,
-                                 double dt, const uint8_t* asleep = nullptr,
+                                 double dt, const RestingRuns* rest = nullptr,
                                  int lanes = kContactLanes);
+
+// Marks the runs of kRestingRun listed pairs wholly at rest, both spheres of every pair asleep
+// (`asleep` per particle), in `rests`, and the stored energy each such run holds (J), as
+// contact_forces would count it pair by pair, in `energy`; both sized to the runs.
+void rest_contact_runs(const Particles& P, const PairList& L, const ContactParams& cp,
+                       const uint8_t* asleep, std::vector<uint8_t>& rests,
+                       std::vector<double>& energy);
 
 }  // namespace icedem

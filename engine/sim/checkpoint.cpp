@@ -158,6 +158,7 @@ void Simulation::load(ByteReader& r) {
   if (m.use_sleep) {  // derived from what was read: the awake list, the bonds at rest, the sums
     list_awake(m.sleep);
     rest_bond_runs(m.B, m.sleep);
+    if (m.use_contacts) m.rest_pairs();
     m.sum_sleepers();
   }
 }

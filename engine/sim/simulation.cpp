@@ -174,7 +174,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   m.use_sleep = sleep_applies(m.p);
   if (m.use_sleep) {
     SleepRules& r = m.sleep_rules;
-    r.speed = m.p.run.sleep_speed;
+    r.speed = rest_speed(m.p);
     r.accel = r.speed / (kQuietChecks * kSleepCheckInterval);
     r.margin = std::max(5 * m.cover.diameter, 2 * m.p.ice.thickness);
     r.hull_lo = m.hull.lo, r.hull_hi = m.hull.hi, r.has_hull = true;
@@ -188,6 +188,11 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::Impl::rest_pairs() {
+  rest_contact_runs(P, pairs, p.contact, sleep.asleep.data(), sleep.pair_run_rests,
+                    sleep.pair_run_energy);
+}
 
 void Simulation::Impl::sum_sleepers() {
   const int n = P.size();
@@ -268,7 +273,7 @@ void Simulation::Impl::compute_forces() {
   }
   if (use_bonds) {
     ScopedTimer timer(timers, Part::kBonds);
-    const RestingBonds rest = use_sleep ? resting_bonds(sleep) : RestingBonds{};
+    const RestingRuns rest = use_sleep ? resting_bonds(sleep) : RestingRuns{};
     const BondStepResult r = bond_forces(P, B, p.bond, dt, t, &rest);
     book(LedgerPart::kBonds, r.stored, r.dissipated, r.work);
     if (r.broke > 0) {
@@ -285,10 +290,14 @@ void Simulation::Impl::compute_forces() {
   if (use_contacts) {
     {
       ScopedTimer timer(timers, Part::kNeighbour);
-      if (pair_list_stale(P, pairs, &mv)) build_pair_list(P, pairs, grid);
+      if (pair_list_stale(P, pairs, &mv)) {
+        build_pair_list(P, pairs, grid);
+        if (use_sleep) rest_pairs();  // the runs of the new list
+      }
     }
     ScopedTimer timer(timers, Part::kContacts);
-    const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, asleep());
+    const RestingRuns rest = use_sleep ? resting_pairs(sleep) : RestingRuns{};
+    const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, &rest);
     book(LedgerPart::kContacts, r.elastic, r.dissipated, r.work);
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
@@ -410,7 +419,10 @@ void Simulation::step() {
     const double stopped = sleep_pass(m.P, m.B, m.sleep_rules, &sp, m.sleep);
     m.dissipated += stopped;
     m.last_stored[kLedgerParts] -= stopped;
-    if (m.sleep.awake != awake) m.sum_sleepers();
+    if (m.sleep.awake != awake) {
+      m.sum_sleepers();
+      if (m.use_contacts) m.rest_pairs();  // the bonds' runs are the sleep pass's own
+    }
   }
 }
 

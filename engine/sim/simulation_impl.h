@@ -76,6 +76,7 @@ struct Simulation::Impl {
   // The spheres the step moves: every one, or with sleeping ice the awake ones.
   SphereSet movers() const { return use_sleep ? awake_set(sleep) : SphereSet{nullptr, P.size()}; }
   void sum_sleepers();  // the sums above, after spheres woke or fell asleep
+  void rest_pairs();    // marks the runs of contact pairs at rest (model/contact_model.h)
 
   ShipPose pose(double time) const;
   void compute_forces();

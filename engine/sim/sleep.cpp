@@ -149,6 +149,12 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
 #pragma omp atomic write
         run = 0;
       }
+      if (!s.pair_run_rests.empty())  // and its contact pairs' runs
+        for (int e = L.incidence.start[i]; e < L.incidence.start[i + 1]; ++e) {
+          uint8_t& run = s.pair_run_rests[L.incidence.item[e] / kRestingRun];
+#pragma omp atomic write
+          run = 0;
+        }
     }
     wake[i] = 0;
   }

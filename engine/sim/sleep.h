@@ -3,9 +3,10 @@
 //
 // A sphere falls asleep when, at every sleep check over a quiet window (kQuietChecks checks,
 // kSleepCheckInterval apart), all of these held:
-//  - its speed and its spin times its radius are below run.sleep_speed (m/s);
+//  - its speed and its spin times its radius are below the rest speed v_s (rest_speed below:
+//    run.sleep_speed, or by default a tenth of the ship's speed);
 //  - its net force and torque are below what would take it past that speed within the
-//    window: |F| < m a_s and |T| < I a_s / r, with a_s = run.sleep_speed / window;
+//    window: |F| < m a_s and |T| < I a_s / r, with a_s = v_s / window;
 //  - none of its bonds is broken or softening, and no bonded neighbour has a broken bond;
 //  - it is not fixed, and it lies outside the hull's zone: the hull's bounding box (ship
 //    frame) widened by the margin max(5 d, 2 h).
@@ -19,7 +20,7 @@
 //
 // A sleeping sphere wakes, before the forces of the step are computed, when
 //  - a bonded neighbour or a listed contact neighbour (within the pair list's skin) moves
-//    faster than run.sleep_speed, or spins faster than it at its radius (the wave or the
+//    faster than v_s, or spins faster than it at its radius (the wave or the
 //    contact reaching it), or is a fixed sphere that moves;
 //  - a bonded neighbour has a broken bond, or one of its own bonds broke (a break near it);
 //  - it enters the hull's zone.
@@ -44,13 +45,26 @@ inline bool sleep_applies(const Params& p) {
   return p.run.sleep && p.ship.enabled;
 }
 
+// The rest speed (m/s): run.sleep_speed, or when it is 0 a tenth of the ship's speed, the
+// larger of |ship.speed| and |ship.heave_speed| (the loading speed: the ice's motions scale
+// with it). The tenth is the cheapest threshold of the study over it on the paper scene at
+// 1 m/s (doc/results/study-sleep), whose mean resistance stayed within its noise; as an
+// absolute 0.1 m/s it froze the three-point bending demo, loaded at 0.15 m/s.
+constexpr double kRestSpeedRatio = 0.1;
+inline double rest_speed(const Params& p) {
+  if (p.run.sleep_speed > 0) return p.run.sleep_speed;
+  const double v = p.ship.speed < 0 ? -p.ship.speed : p.ship.speed;
+  const double w = p.ship.heave_speed < 0 ? -p.ship.heave_speed : p.ship.heave_speed;
+  return kRestSpeedRatio * (v > w ? v : w);
+}
+
 // Simulated time between sleep checks (s), and the checks a quiet window holds.
 constexpr double kSleepCheckInterval = 0.01;
 constexpr int kQuietChecks = 20;  // a window of 0.2 s
 
 // The rules' constants for one scene.
 struct SleepRules {
-  double speed = 0;       // m/s, below it a sphere is at rest (run.sleep_speed)
+  double speed = 0;       // m/s, below it a sphere is at rest (rest_speed)
   double accel = 0;       // m/s^2, a_s = speed / window
   double margin = 0;      // m, the hull zone's widening
   Vec3 hull_lo, hull_hi;  // the hull's bounding box, ship frame (m); empty without a hull
@@ -70,6 +84,8 @@ struct SleepState {
   std::vector<int32_t> awake_list;  // the awake spheres, ascending (list_awake)               <= n
   std::vector<uint8_t> run_rests;   // per run of kRestingRun bonds: 1 = wholly at rest        runs
   std::vector<double> run_energy;   // the run's stored energy when it came to rest (J)         runs
+  std::vector<uint8_t> pair_run_rests;  // the same for runs of listed contact pairs       pair runs
+  std::vector<double> pair_run_energy;  // (rest_contact_runs, model/contact_model.h)      pair runs
   int awake = 0;                    // spheres awake in the current step
   double awake_sum = 0;             // sum over the steps of awake / n
   long long steps = 0;              // steps counted in awake_sum
@@ -87,12 +103,17 @@ void list_awake(SleepState& s);
 // Marks the runs of bonds wholly at rest (every unbroken bond's two ends asleep) and sums each
 // one's stored energy; the sleep pass calls it when spheres fell asleep, and the wake pass
 // unmarks the runs of the bonds of every sphere it wakes, so the marks are always those the
-// sleep state gives.
+// sleep state gives. The runs of contact pairs are marked by rest_contact_runs
+// (model/contact_model.h), which the simulation calls after the sleep pass and after each
+// rebuild of the pair list; the wake pass unmarks them as it does the bonds'.
 void rest_bond_runs(const Bonds& B, SleepState& s);
 
-// What bond_forces needs to skip the bonds at rest.
-inline RestingBonds resting_bonds(const SleepState& s) {
+// What bond_forces needs to skip the bonds at rest, and contact_forces the pairs at rest.
+inline RestingRuns resting_bonds(const SleepState& s) {
   return {s.asleep.data(), s.run_rests.data(), s.run_energy.data()};
+}
+inline RestingRuns resting_pairs(const SleepState& s) {
+  return {s.asleep.data(), s.pair_run_rests.data(), s.pair_run_energy.data()};
 }
 
 // The spheres a step moves: the awake ones.
