@@ -20,6 +20,33 @@ bool in_hull_zone(const SleepRules& r, const ShipPose* pose, const Vec3& x) {
          q.y < r.hull_hi.y + m && q.z > r.hull_lo.z - m && q.z < r.hull_hi.z + m;
 }
 
+// The hull's zone's bounding box in the world (its eight corners turned by the pose), for a
+// quick test before the exact one; empty without a hull.
+struct WorldBox {
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  bool holds(const Vec3& x) const {
+    return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  }
+};
+WorldBox zone_world_box(const SleepRules& r, const ShipPose* pose) {
+  WorldBox b;
+  if (!r.has_hull || !pose) return b;
+  const double m = r.margin;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 q{(k & 1) ? r.hull_hi.x + m : r.hull_lo.x - m,
+                 (k & 2) ? r.hull_hi.y + m : r.hull_lo.y - m,
+                 (k & 4) ? r.hull_hi.z + m : r.hull_lo.z - m};
+    const Vec3 x = pose->rot * q + pose->position;
+    b.lo = {std::min(b.lo.x, x.x), std::min(b.lo.y, x.y), std::min(b.lo.z, x.z)};
+    b.hi = {std::max(b.hi.x, x.x), std::max(b.hi.y, x.y), std::max(b.hi.z, x.z)};
+  }
+  // Widened by a rounding's worth, so the quick test never rejects what the exact one holds.
+  const double eps = 1e-9 * (1 + std::abs(b.lo.x) + std::abs(b.hi.x) + std::abs(b.lo.y) +
+                             std::abs(b.hi.y) + std::abs(b.lo.z) + std::abs(b.hi.z));
+  b.lo = b.lo - Vec3{eps, eps, eps}, b.hi = b.hi + Vec3{eps, eps, eps};
+  return b;
+}
+
 // Faster than the rest speed, by translation or by spin at the surface.
 bool moving(const Particles& P, int i, double v2) {
   return norm2(P.vel[i]) >= v2 || norm2(P.omega[i]) * P.radius[i] * P.radius[i] >= v2;
@@ -138,10 +165,11 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
     }
   }
   int woken = 0;
+  const WorldBox zone = zone_world_box(r, pose);
 #pragma omp parallel for schedule(static) reduction(+ : woken)
   for (int i = 0; i < n; ++i) {
     if (!s.asleep[i]) continue;
-    if (wake[i] || P.broken[i] > 0 || in_hull_zone(r, pose, P.pos[i])) {
+    if (wake[i] || P.broken[i] > 0 || (zone.holds(P.pos[i]) && in_hull_zone(r, pose, P.pos[i]))) {
       s.asleep[i] = 0, s.quiet[i] = 0;
       ++woken;
       for (int e = s.bond_start[i]; e < s.bond_start[i + 1]; ++e) {  // its bonds' runs move
