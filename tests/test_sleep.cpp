@@ -454,20 +454,6 @@ TEST(SleepingIce, TheRunReportsTheActiveFractionAndRunSleepFalseTurnsItOff) {
   fs::remove_all(d);
 }
 
-// The rest speed follows the loading: a tenth of the ship's speed, or of its heave speed for an
-// indenter that only moves down, unless the scene gives one.
-TEST(RestSpeed, IsATenthOfTheShipsSpeedOrHeaveSpeedUnlessTheSceneGivesIt) {
-  Params p;
-  p.ship.speed = 2.572;
-  EXPECT_DOUBLE_EQ(rest_speed(p), 0.2572);
-  p.ship.speed = -1.0;  // astern
-  EXPECT_DOUBLE_EQ(rest_speed(p), 0.1);
-  p.ship.speed = 0, p.ship.heave_speed = -0.15;  // the three-point bending demo's loader
-  EXPECT_DOUBLE_EQ(rest_speed(p), 0.015);
-  p.run.sleep_speed = 1e-3;
-  EXPECT_DOUBLE_EQ(rest_speed(p), 1e-3);
-}
-
 // Sleeping is decided from the state alone: one and two threads give the same bits, and a run
 // stopped while the ice sleeps and resumed gives the bits of one that went straight through.
 TEST(SleepingIce, OneAndTwoThreadsAndAResumeGiveTheSameBitsWithSleepingIce) {

@@ -120,10 +120,8 @@ struct RunParams {
   double speed_limit = 100.0;  // m/s; a particle faster than this means divergence
   bool unprotected = false;    // allow run.dt above the limit and skip divergence checks
   // Sleeping ice (sim/sleep.h): spheres at rest far from the hull skip their force work.
-  bool sleep = true;  // only in scenes with a ship, the disturbance it is judged by
-  // m/s: a sphere slower than this may sleep, one faster wakes it; 0 = a tenth of the ship's
-  // speed (sim/sleep.h rest_speed)
-  double sleep_speed = 0;
+  bool sleep = true;          // only in scenes with a ship, the disturbance it is judged by
+  double sleep_speed = 1e-3;  // m/s: a sphere slower than this may sleep, one faster wakes it
 };
 
 struct Params {

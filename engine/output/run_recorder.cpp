@@ -16,7 +16,6 @@
 #include "analysis/floes.h"
 #include "geometry/mesh.h"
 #include "ship/free_hull.h"
-#include "sim/sleep.h"
 
 namespace icedem {
 namespace fs = std::filesystem;
@@ -461,7 +460,8 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
       wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
   // Sleeping ice: whether it was on, and the mean fraction of the spheres awake per step.
   j["sleep"] = sim.sleeping_in_use();
-  j["sleep_speed"] = sim.sleeping_in_use() ? json(rest_speed(sim.params())) : json(nullptr);  // m/s
+  j["sleep_speed"] =
+      sim.sleeping_in_use() ? json(sim.params().run.sleep_speed) : json(nullptr);  // m/s
   j["active_fraction"] = sim.mean_awake_fraction();
   json parts;
   for (int k = 0; k < static_cast<int>(Part::kCount); ++k)

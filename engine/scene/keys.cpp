@@ -226,10 +226,9 @@ const std::vector<Key>& keys() {
       BOOL("run.sleep", run.sleep,
            "sleeping ice: spheres at rest far from the hull and from any crack skip their force "
            "work until a wave, a contact or a break reaches them (scenes with a ship)"),
-      NUM("run.sleep_speed", run.sleep_speed, "m/s", non_negative(),
+      NUM("run.sleep_speed", run.sleep_speed, "m/s", positive(),
           "sleeping ice: below this speed a sphere is at rest; a neighbour faster than it wakes "
-          "a sleeping one; 0 = a tenth of the ship's speed (the larger of the magnitudes of "
-          "ship.speed and ship.heave_speed)"),
+          "a sleeping one"),
   };
   return k;
 }

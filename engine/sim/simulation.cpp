@@ -174,7 +174,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   m.use_sleep = sleep_applies(m.p);
   if (m.use_sleep) {
     SleepRules& r = m.sleep_rules;
-    r.speed = rest_speed(m.p);
+    r.speed = m.p.run.sleep_speed;
     r.accel = r.speed / (kQuietChecks * kSleepCheckInterval);
     r.margin = std::max(5 * m.cover.diameter, 2 * m.p.ice.thickness);
     r.hull_lo = m.hull.lo, r.hull_hi = m.hull.hi, r.has_hull = true;

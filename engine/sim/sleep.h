@@ -3,8 +3,7 @@
 //
 // A sphere falls asleep when, at every sleep check over a quiet window (kQuietChecks checks,
 // kSleepCheckInterval apart), all of these held:
-//  - its speed and its spin times its radius are below the rest speed v_s (rest_speed below:
-//    run.sleep_speed, or by default a tenth of the ship's speed);
+//  - its speed and its spin times its radius are below the rest speed v_s, run.sleep_speed;
 //  - its net force and torque are below what would take it past that speed within the
 //    window: |F| < m a_s and |T| < I a_s / r, with a_s = v_s / window;
 //  - none of its bonds is broken or softening, and no bonded neighbour has a broken bond;
@@ -45,26 +44,13 @@ inline bool sleep_applies(const Params& p) {
   return p.run.sleep && p.ship.enabled;
 }
 
-// The rest speed (m/s): run.sleep_speed, or when it is 0 a tenth of the ship's speed, the
-// larger of |ship.speed| and |ship.heave_speed| (the loading speed: the ice's motions scale
-// with it). The tenth is the cheapest threshold of the study over it on the paper scene at
-// 1 m/s (doc/results/study-sleep), whose mean resistance stayed within its noise; as an
-// absolute 0.1 m/s it froze the three-point bending demo, loaded at 0.15 m/s.
-constexpr double kRestSpeedRatio = 0.1;
-inline double rest_speed(const Params& p) {
-  if (p.run.sleep_speed > 0) return p.run.sleep_speed;
-  const double v = p.ship.speed < 0 ? -p.ship.speed : p.ship.speed;
-  const double w = p.ship.heave_speed < 0 ? -p.ship.heave_speed : p.ship.heave_speed;
-  return kRestSpeedRatio * (v > w ? v : w);
-}
-
 // Simulated time between sleep checks (s), and the checks a quiet window holds.
 constexpr double kSleepCheckInterval = 0.01;
 constexpr int kQuietChecks = 20;  // a window of 0.2 s
 
 // The rules' constants for one scene.
 struct SleepRules {
-  double speed = 0;       // m/s, below it a sphere is at rest (rest_speed)
+  double speed = 0;       // m/s, below it a sphere is at rest (run.sleep_speed)
   double accel = 0;       // m/s^2, a_s = speed / window
   double margin = 0;      // m, the hull zone's widening
   Vec3 hull_lo, hull_hi;  // the hull's bounding box, ship frame (m); empty without a hull
