@@ -54,6 +54,7 @@ struct Lattice {
   void wake_by_hand(int k) {
     if (s.asleep[k]) s.asleep[k] = 0, ++s.awake;
     list_awake(s);
+    mark_fringe(B, none, s);
   }
   int asleep() const {
     int k = 0;
@@ -126,26 +127,27 @@ TEST(WakePass, AMovingNeighbourABreakOrTheHullWakeASleepingSphereAndNothingElseD
   const int mover = 9;
   L.wake_by_hand(mover);
   L.P.vel[mover] = Vec3{0.9 * kSpeed, 0, 0};
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 0);
   EXPECT_EQ(L.s.awake, 1);
   // Faster than it: its bonded neighbours wake, and only they.
   L.P.vel[mover] = Vec3{1.1 * kSpeed, 0, 0};
   const std::vector<int> ring = L.neighbours(mover);
   ASSERT_GE(ring.size(), 3u);
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), static_cast<int>(ring.size()));
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken,
+            static_cast<int>(ring.size()));
   for (int k : ring) EXPECT_EQ(L.s.asleep[k], 0) << "neighbour " << k;
   EXPECT_EQ(L.s.awake, 1 + static_cast<int>(ring.size()));
   // A broken bond wakes its sleeping end.
   const int cracked = 30;
   L.P.broken[cracked] = 1;
   L.P.vel[mover] = Vec3{};
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 1);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 1);
   EXPECT_EQ(L.s.asleep[cracked], 0);
   // And, awake beside its crack, it wakes its bonded neighbours at the next pass.
   int asleep_beside = 0;
   for (int k : L.neighbours(cracked)) asleep_beside += L.s.asleep[k];
   ASSERT_GT(asleep_beside, 0);
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), asleep_beside);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, asleep_beside);
   for (int k : L.neighbours(cracked)) EXPECT_EQ(L.s.asleep[k], 0) << "beside the crack: " << k;
   L.P.broken[cracked] = 0;
   // The hull's zone wakes what it reaches.
@@ -154,7 +156,7 @@ TEST(WakePass, AMovingNeighbourABreakOrTheHullWakeASleepingSphereAndNothingElseD
   L.rules.hull_lo = L.P.pos[reached] - Vec3{0.01, 0.01, 0.01};
   L.rules.hull_hi = L.P.pos[reached] + Vec3{0.01, 0.01, 0.01};
   ShipPose pose;
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, &pose, L.s), 1);
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, &pose, L.s).woken, 1);
   EXPECT_EQ(L.s.asleep[reached], 0);
 }
 
@@ -164,10 +166,84 @@ TEST(WakePass, AFixedSphereWakesItsNeighboursWheneverItMoves) {
   const int loader = 5;
   L.P.flags[loader] |= kFixed;
   L.wake_by_hand(loader);
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);  // held still
-  L.P.vel[loader] = Vec3{0, 0, 1e-9};                                // far below the rest speed
-  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s),
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 0);  // held still
+  L.P.vel[loader] = Vec3{0, 0, 1e-9};  // far below the rest speed
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken,
             static_cast<int>(L.neighbours(loader).size()));
+}
+
+// A sleeper's force changes only through an awake neighbour, so the fringe is every sleeper
+// with an awake bonded or listed contact neighbour; its forces are computed (the force list
+// holds it and the awake spheres, ascending) and every other sleeper rests.
+TEST(MarkFringe, TheFringeIsEverySleeperWithAnAwakeBondedOrContactNeighbour) {
+  Lattice L(4);                                            // 16 x 4 spheres
+  for (int i = 0; i < L.n(); ++i) L.P.pos[i].x *= 0.9999;  // pressed together: pairs overlap
+  // A sphere from the far end set on top of the mover: its neighbour by contact alone.
+  const int mover = 21, visitor = L.n() - 1;
+  L.P.pos[visitor] = L.P.pos[mover] + Vec3{0, 0, 0.2499};
+  PairList pairs;
+  pairs.skin = 0.025;
+  CellGrid grid;
+  build_pair_list(L.P, pairs, grid);
+  for (int c = 0; c < kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, nullptr, L.s);
+  ASSERT_EQ(L.asleep(), L.n());
+  mark_fringe(L.B, pairs, L.s);
+  for (int i = 0; i < L.n(); ++i) ASSERT_EQ(L.s.resting[i], 1) << "no one awake: all rest";
+  EXPECT_TRUE(L.s.force_list.empty());
+  L.s.asleep[mover] = 0, ++L.s.awake;
+  list_awake(L.s);
+  const RestChange c = mark_fringe(L.B, pairs, L.s);
+  EXPECT_TRUE(c.changed);
+  EXPECT_FALSE(c.grew);
+  std::vector<int32_t> forced;
+  for (int i = 0; i < L.n(); ++i) {
+    bool near = i == mover;
+    for (int k : L.neighbours(i)) near = near || k == mover;
+    for (int q = 0; q < pairs.size(); ++q)
+      near = near || (pairs.i[q] == i && pairs.j[q] == mover) ||
+             (pairs.j[q] == i && pairs.i[q] == mover);
+    EXPECT_EQ(L.s.resting[i], near ? 0 : 1) << "sphere " << i;
+    if (near) forced.push_back(i);
+  }
+  EXPECT_EQ(L.s.resting[visitor], 0) << "a contact neighbour is at the fringe";
+  EXPECT_EQ(L.s.force_list, forced);
+  // The mover falls asleep again: its fringe returns to rest at the next marking.
+  L.s.asleep[mover] = 1, --L.s.awake;
+  list_awake(L.s);
+  EXPECT_TRUE(mark_fringe(L.B, pairs, L.s).grew);
+  EXPECT_TRUE(L.s.force_list.empty());
+}
+
+// A neighbour pressing on a sleeper, however slowly it moves, loads it through the bond: the
+// sleeper wakes when its net force or torque reaches the bound it had to stay under to fall
+// asleep, m a_s and I a_s / r, and not before. Only the fringe is judged so: a resting
+// sphere's force is not computed (it holds partial sums), and wakes nothing.
+TEST(WakePass, ASleeperAtTheFringeWakesWhenItsForceReachesTheBoundItFellAsleepUnder) {
+  Lattice L;
+  for (int c = 0; c < kQuietChecks; ++c) sleep_pass(L.P, L.B, L.rules, nullptr, L.s);
+  const int mover = 9;
+  L.wake_by_hand(mover);  // slower than the rest speed: it wakes nothing by its motion
+  const std::vector<int> ring = L.neighbours(mover);
+  ASSERT_GE(ring.size(), 2u);
+  const int pressed = ring[0], twisted = ring[1];
+  for (int k : ring) ASSERT_EQ(L.s.resting[k], 0) << "at the fringe: " << k;
+  const double a = L.rules.accel;
+  const double ma = L.P.mass[pressed] * a, ia = L.P.inertia[twisted] * a / L.P.radius[twisted];
+  int far = 0;  // the resting sphere farthest from the mover, with a force far above the bound
+  for (int i = 0; i < L.n(); ++i)
+    if (norm2(L.P.pos[i] - L.P.pos[mover]) > norm2(L.P.pos[far] - L.P.pos[mover])) far = i;
+  ASSERT_EQ(L.s.resting[far], 1);
+  L.P.force[far] = Vec3{0, 0, 100 * L.P.mass[far] * a};
+  L.P.force[pressed] = Vec3{0.99 * ma, 0, 0};
+  L.P.torque[twisted] = Vec3{0, 0.99 * ia, 0};
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 0);
+  L.P.force[pressed] = Vec3{1.01 * ma, 0, 0};
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 1);
+  EXPECT_EQ(L.s.asleep[pressed], 0);
+  L.P.torque[twisted] = Vec3{0, 1.01 * ia, 0};
+  EXPECT_EQ(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 1);
+  EXPECT_EQ(L.s.asleep[twisted], 0);
+  EXPECT_EQ(L.s.asleep[far], 1) << "a resting sphere is not judged by its force";
 }
 
 // Between two sleeping spheres nothing moves, so the bond loop may skip the bond: the step's
@@ -213,15 +289,15 @@ TEST(ListAwake, TheListHoldsEveryAwakeSphereOnceInAscendingOrder) {
   ASSERT_GT(L.asleep(), 0);
   EXPECT_EQ(L.s.awake_list, expected()) << "after the sleep pass";
   EXPECT_EQ(static_cast<int>(L.s.awake_list.size()), L.s.awake);
-  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);  // the next ring wakes
+  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 0);  // the next ring wakes
   EXPECT_EQ(L.s.awake_list, expected()) << "after the wake pass";
   EXPECT_EQ(static_cast<int>(L.s.awake_list.size()), L.s.awake);
 }
 
 // A run of kRestingRun bonds is skipped at once when every unbroken bond of it joins two
-// sleeping spheres. Its marks must be what the sleep state gives, also after a wake unmarked
-// the woken spheres' runs, and the bond loop must then count the energy the bonds hold and add
-// no force: the same step as with every run computed bond by bond.
+// resting spheres. Its marks must be what the resting spheres give, also after a wake unmarked
+// the runs of the spheres that left their rest, and the bond loop must then count the energy
+// the bonds hold and add no force: the same step as with every run computed bond by bond.
 TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopLosesNothing) {
   Lattice L(16);  // 64 x 4 spheres: several runs of bonds
   const int runs = static_cast<int>(L.s.run_rests.size());
@@ -238,11 +314,11 @@ TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopL
   list_awake(L.s);
   const int cut = 5;
   L.B.state[cut] = kBroken;
-  rest_bond_runs(L.B, L.s);
-  auto fresh = [&] {  // the marks from the state alone, bond by bond
+  ASSERT_TRUE(mark_fringe(L.B, L.none, L.s).grew);  // marks the runs in full
+  auto fresh = [&] {                                // the marks from the state alone, bond by bond
     std::vector<uint8_t> m(runs, 1);
     for (int b = 0; b < L.B.size(); ++b)
-      if (L.B.state[b] != kBroken && !(L.s.asleep[L.B.i[b]] && L.s.asleep[L.B.j[b]]))
+      if (L.B.state[b] != kBroken && !(L.s.resting[L.B.i[b]] && L.s.resting[L.B.j[b]]))
         m[b / kRestingRun] = 0;
     return m;
   };
@@ -258,12 +334,13 @@ TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopL
   }
   EXPECT_GT(resting, 0);
   EXPECT_LT(resting, runs) << "the mover's runs do not rest";
-  // The mover starts to move: its neighbours wake, and their runs are unmarked.
+  // The mover starts to move: its neighbours wake, theirs come to the fringe, and the runs of
+  // both are unmarked.
   L.P.vel[mover] = Vec3{2 * kSpeed, 0, 0};
-  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s), 0);
+  ASSERT_GT(wake_pass(L.P, L.B, L.none, L.rules, nullptr, L.s).woken, 0);
   EXPECT_EQ(L.s.run_rests, fresh()) << "after the wake";
   // The bond loop with the runs against the same loop bond by bond.
-  const RestingRuns by_bond{L.s.asleep.data()};
+  const RestingRuns by_bond{L.s.resting.data()};
   const RestingRuns by_run = resting_bonds(L.s);
   const std::vector<Vec3> fs0 = L.B.fs, ms0 = L.B.ms;
   const std::vector<double> mn0 = L.B.mn;
@@ -283,7 +360,7 @@ TEST(RestBondRuns, ARunRestsWhenAllItsBondsJoinSleepersAWakeUnmarksItAndTheLoopL
 }
 
 // The same for the runs of listed contact pairs: a run rests when both spheres of every pair
-// of it sleep, its energy is what the loop counts pair by pair, a wake unmarks the woken
+// of it rest, its energy is what the loop counts pair by pair, a wake unmarks the woken
 // spheres' runs, and the contact loop by runs gives the forces of the loop pair by pair.
 TEST(RestContactRuns, ARunRestsWhenAllItsPairsJoinSleepersAWakeUnmarksItAndTheLoopLosesNothing) {
   Lattice L(16);
@@ -299,13 +376,14 @@ TEST(RestContactRuns, ARunRestsWhenAllItsPairsJoinSleepersAWakeUnmarksItAndTheLo
   L.s.asleep[mover] = 0;
   L.s.awake = 1;
   list_awake(L.s);
-  rest_contact_runs(L.P, pairs, L.p.contact, L.s.asleep.data(), L.s.pair_run_rests,
+  mark_fringe(L.B, pairs, L.s);
+  rest_contact_runs(L.P, pairs, L.p.contact, L.s.resting.data(), L.s.pair_run_rests,
                     L.s.pair_run_energy);
   ASSERT_EQ(static_cast<int>(L.s.pair_run_rests.size()), runs);
   auto fresh = [&] {
     std::vector<uint8_t> m(runs, 1);
     for (int q = 0; q < pairs.size(); ++q)
-      if (!(L.s.asleep[pairs.i[q]] && L.s.asleep[pairs.j[q]])) m[q / kRestingRun] = 0;
+      if (!(L.s.resting[pairs.i[q]] && L.s.resting[pairs.j[q]])) m[q / kRestingRun] = 0;
     return m;
   };
   EXPECT_EQ(L.s.pair_run_rests, fresh());
@@ -322,11 +400,11 @@ TEST(RestContactRuns, ARunRestsWhenAllItsPairsJoinSleepersAWakeUnmarksItAndTheLo
   EXPECT_LT(resting, per_pair);
   // The mover wakes its neighbours, and their runs are unmarked.
   L.P.vel[mover] = Vec3{2 * kSpeed, 0, 0};
-  ASSERT_GT(wake_pass(L.P, L.B, pairs, L.rules, nullptr, L.s), 0);
+  ASSERT_GT(wake_pass(L.P, L.B, pairs, L.rules, nullptr, L.s).woken, 0);
   EXPECT_EQ(L.s.pair_run_rests, fresh()) << "after the wake";
   // One step of the contact loop by runs against the loop pair by pair.
   const PairList before = pairs;
-  const RestingRuns by_pair{L.s.asleep.data()};
+  const RestingRuns by_pair{L.s.resting.data()};
   const RestingRuns by_run = resting_pairs(L.s);
   ContactStepResult r[2];
   std::vector<Vec3> f_on_i[2];
@@ -451,6 +529,40 @@ TEST(SleepingIce, TheRunReportsTheActiveFractionAndRunSleepFalseTurnsItOff) {
   EXPECT_EQ(fraction(off), 1.0);
   EXPECT_NE(on.find("\"sleep_speed\": 0.001"), std::string::npos) << "the scene's rest speed";
   EXPECT_NE(off.find("\"sleep_speed\": null"), std::string::npos);
+  fs::remove_all(d);
+}
+
+// A slow push through stiff ice: the hull pushes an unbreakable sheet (its resistance the
+// same in every run, no fracture to make it chaotic) that slept from 0.2 s at a rest speed of
+// a tenth of the ship's. The ice beyond the hull's zone is pushed slower than the rest speed,
+// so only the force rule wakes it; without it, it stood as a wall, and the resistance rose
+// up to 5.3 % above the run without sleeping (measured when the rule was built). With it,
+// every row's resistance must be that of the run without sleeping within 0.5 %: the cover
+// slept at its floating equilibrium, so the freeze itself changed nothing, and each sleeper
+// wakes within a step of being loaded past m a_s (6 N here, against a resistance of 49 kN at
+// the first row after contact). Measured: 1.8e-5.
+TEST(SleepingIce, ASlowPushThroughStiffIceWakesTheIceAheadAndGivesTheResistanceOfNoSleeping) {
+  const auto d = temp_dir("sleep-push");
+  const std::string scene = source("tests/scenes/sleep-push.toml");
+  ASSERT_EQ(icedem("run " + scene + " --threads 2 --quiet --out " + (d / "on").string()), 0);
+  ASSERT_EQ(icedem("run " + scene + " --threads 2 --quiet --set run.sleep=false --out " +
+                   (d / "off").string()),
+            0);
+  const Csv on = read_csv(d / "on" / "forces.csv"), off = read_csv(d / "off" / "forces.csv");
+  ASSERT_TRUE(on.finite && off.finite);
+  ASSERT_EQ(on.rows.size(), off.rows.size());
+  const size_t r = off.col("resistance"), a = on.col("awake");
+  int pushed = 0;
+  double slept = 1;
+  for (size_t k = 0; k < off.rows.size(); ++k) {
+    slept = std::min(slept, on.rows[k][a]);
+    const double want = off.rows[k][r];
+    if (want <= 0) continue;
+    ++pushed;
+    EXPECT_NEAR(on.rows[k][r], want, 5e-3 * want) << "t = " << off.rows[k][0] << " s";
+  }
+  EXPECT_GE(pushed, 15) << "the hull pushes the sheet from 0.24 s";
+  EXPECT_LT(slept, 0.5) << "the cover must sleep before the contact, or this proves nothing";
   fs::remove_all(d);
 }
 

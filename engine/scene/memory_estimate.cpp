@@ -49,8 +49,8 @@ double bytes_per_particle(const Params& p) {
   b += 2 * kI + kV + 4 * kI;
   if (p.ship.enabled)  // HullContactScratch: force, yaw, count, tri and fn of its one contact
     b += kV + kD + kU8 + kI + kF;
-  if (sleep_applies(p))  // SleepState: asleep, wake (u8), quiet (u16), bond_start, awake_list
-    b += 2 * kU8 + 2.0 + 2 * kI + kD;  // (i32); the buoyancy potential kept (double)
+  if (sleep_applies(p))  // SleepState: asleep, resting, wake (u8), quiet (u16), bond_start,
+    b += 3 * kU8 + 2.0 + 3 * kI + kD;  // awake_list, force_list (i32); the buoyancy potential
   return b;
 }
 

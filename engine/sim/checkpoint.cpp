@@ -101,9 +101,11 @@ void Simulation::save(ByteWriter& w) const {
   w.pod(m.boundary_elastic), w.pod(m.released);
   w.pod(m.last_stored), w.pod(m.step_residual), w.pod(m.step_residual_t);
   w.pod(m.hb);  // the free hull's state (unused, and the same bits, for a kinematic one)
-  // Sleeping ice: who sleeps, and each sphere's quiet checks (empty vectors without it).
-  w.vec(m.sleep.asleep), w.vec(m.sleep.quiet), w.vec(m.water_potential);
+  // Sleeping ice: who sleeps and who rests, each sphere's quiet checks, whether the fringe is
+  // due to be marked again (empty vectors without it).
+  w.vec(m.sleep.asleep), w.vec(m.sleep.resting), w.vec(m.sleep.quiet), w.vec(m.water_potential);
   w.pod(m.sleep.awake), w.pod(m.sleep.awake_sum), w.pod(m.sleep.steps);
+  w.pod(static_cast<uint8_t>(m.sleep.stale));
 }
 
 void Simulation::load(ByteReader& r) {
@@ -146,8 +148,9 @@ void Simulation::load(ByteReader& r) {
   std::memcpy(m.step_residual, r.pod<Row>().data(), sizeof m.step_residual);
   std::memcpy(m.step_residual_t, r.pod<Row>().data(), sizeof m.step_residual_t);
   m.hb = r.pod<HullBodyState>();
-  r.vec(m.sleep.asleep), r.vec(m.sleep.quiet), r.vec(m.water_potential);
+  r.vec(m.sleep.asleep), r.vec(m.sleep.resting), r.vec(m.sleep.quiet), r.vec(m.water_potential);
   if (m.sleep.asleep.size() != m.sleep.wake.size() || m.sleep.quiet.size() != m.sleep.wake.size() ||
+      m.sleep.resting.size() != m.sleep.wake.size() ||
       m.water_potential.size() != m.sleep.wake.size())
     throw CheckpointError("the checkpoint was written with run.sleep = " +
                           std::string(m.use_sleep ? "false" : "true") + ", this scene has " +
@@ -155,8 +158,10 @@ void Simulation::load(ByteReader& r) {
   m.sleep.awake = r.pod<int>();
   m.sleep.awake_sum = r.pod<double>();
   m.sleep.steps = r.pod<long long>();
-  if (m.use_sleep) {  // derived from what was read: the awake list, the bonds at rest, the sums
+  m.sleep.stale = r.pod<uint8_t>() != 0;
+  if (m.use_sleep) {  // derived from what was read: the lists, the runs at rest, the sums
     list_awake(m.sleep);
+    list_forced(m.sleep);
     rest_bond_runs(m.B, m.sleep);
     if (m.use_contacts) m.rest_pairs();
     m.sum_sleepers();

@@ -21,7 +21,8 @@ struct CheckpointError : std::runtime_error {
 // 8: the free hull's body state; HullLoad carries the ice's moment; forces rows the motions.
 // 9: the free hull's body state carries its distance over ground (a turning free hull).
 // 10: sleeping ice: each sphere's sleep state and quiet checks, the awake fraction's sums.
-constexpr uint32_t kCheckpointVersion = 10;
+// 11: sleeping ice: which sleepers rest (the rest are the fringe), and whether it is due.
+constexpr uint32_t kCheckpointVersion = 11;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

@@ -190,7 +190,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 Simulation::~Simulation() = default;
 
 void Simulation::Impl::rest_pairs() {
-  rest_contact_runs(P, pairs, p.contact, sleep.asleep.data(), sleep.pair_run_rests,
+  rest_contact_runs(P, pairs, p.contact, sleep.resting.data(), sleep.pair_run_rests,
                     sleep.pair_run_energy);
 }
 
@@ -199,7 +199,7 @@ void Simulation::Impl::sum_sleepers() {
   const double g = p.run.gravity, lvl = p.water.level;
   double grav = 0, water = 0;
   for (int i = 0; i < n; ++i)
-    if (sleep.asleep[i]) grav += P.mass[i] * g * (P.pos[i].z - lvl), water += water_potential[i];
+    if (sleep.resting[i]) grav += P.mass[i] * g * (P.pos[i].z - lvl), water += water_potential[i];
   sleeping_gravity = grav, sleeping_water = water;
 }
 
@@ -241,7 +241,7 @@ void Simulation::Impl::close_books(double kinetic, bool first) {
 }
 
 void Simulation::Impl::compute_forces() {
-  const SphereSet mv = movers();
+  const SphereSet mv = movers(), fs = forced();
   const double g = p.run.gravity;
   double diss = 0;
   // Books one part's stored energy, dissipation and work on the spheres in this step.
@@ -257,13 +257,13 @@ void Simulation::Impl::compute_forces() {
   {
     // Every particle's force starts with its weight; bonds, then contacts, add to it in an
     // order fixed by the bond blocks and the pair incidence: the result does not depend on
-    // the number of threads.
+    // the number of threads. (A sleeper at the fringe stands still: its weight does no work.)
     ScopedTimer timer(timers, Part::kIntegrate);
     double gravity_work = 0, gravity_stored = 0;
     const double lvl = p.water.level;
 #pragma omp parallel for schedule(static) reduction(+ : gravity_work, gravity_stored)
-    for (int k = 0; k < mv.count; ++k) {
-      const int i = mv[k];
+    for (int k = 0; k < fs.count; ++k) {
+      const int i = fs[k];
       P.force[i] = Vec3{0, 0, -P.mass[i] * g};
       P.torque[i] = Vec3{};
       gravity_work -= P.mass[i] * g * P.vel[i].z;
@@ -292,7 +292,7 @@ void Simulation::Impl::compute_forces() {
       ScopedTimer timer(timers, Part::kNeighbour);
       if (pair_list_stale(P, pairs, &mv)) {
         build_pair_list(P, pairs, grid);
-        if (use_sleep) rest_pairs();  // the runs of the new list
+        if (use_sleep) rest_pairs(), sleep.stale = true;  // its runs; its fringe next step
       }
     }
     ScopedTimer timer(timers, Part::kContacts);
@@ -301,10 +301,10 @@ void Simulation::Impl::compute_forces() {
     book(LedgerPart::kContacts, r.elastic, r.dissipated, r.work);
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
-    // their own radius times its n x f_t as torque. A sleeping sphere's force is not used.
+    // their own radius times its n x f_t as torque. A resting sphere's force is not used.
 #pragma omp parallel for schedule(static)
-    for (int k = 0; k < mv.count; ++k) {
-      const int i = mv[k];
+    for (int k = 0; k < fs.count; ++k) {
+      const int i = fs[k];
       Vec3 f = P.force[i], lever{};
       for (int e = pairs.incidence.start[i]; e < pairs.incidence.start[i + 1]; ++e) {
         const int q = pairs.incidence.item[e];
@@ -321,7 +321,7 @@ void Simulation::Impl::compute_forces() {
   if (use_water) {
     ScopedTimer timer(timers, Part::kWater);
     const WaterStepResult r =
-        water_forces(P, p.water, g, dt, mv, use_sleep ? water_potential.data() : nullptr);
+        water_forces(P, p.water, g, dt, fs, use_sleep ? water_potential.data() : nullptr);
     book(LedgerPart::kWater, r.stored + sleeping_water, r.dissipated, r.work);
   }
   if (use_boundary) {
@@ -403,7 +403,9 @@ void Simulation::step() {
   if (m.use_sleep) {  // what reached a sleeping sphere wakes it before its forces are due
     ScopedTimer timer(m.timers, Part::kSleep);
     const ShipPose sp = m.pose(m.t);
-    if (wake_pass(m.P, m.B, m.pairs, m.sleep_rules, &sp, m.sleep) > 0) m.sum_sleepers();
+    const WakeResult w = wake_pass(m.P, m.B, m.pairs, m.sleep_rules, &sp, m.sleep);
+    if (w.rest.changed) m.sum_sleepers();
+    if (w.rest.grew && m.use_contacts) m.rest_pairs();  // the bonds' runs are mark_fringe's own
   }
   m.compute_forces();
   {
@@ -415,14 +417,10 @@ void Simulation::step() {
     ScopedTimer timer(m.timers, Part::kSleep);
     const ShipPose sp = m.pose(m.t);
     // The kinetic energy of the spheres stopped: dissipated, and out of the motion's books.
-    const int awake = m.sleep.awake;
+    // They stay at the fringe until the next wake pass marks it again.
     const double stopped = sleep_pass(m.P, m.B, m.sleep_rules, &sp, m.sleep);
     m.dissipated += stopped;
     m.last_stored[kLedgerParts] -= stopped;
-    if (m.sleep.awake != awake) {
-      m.sum_sleepers();
-      if (m.use_contacts) m.rest_pairs();  // the bonds' runs are the sleep pass's own
-    }
   }
 }
 

@@ -69,13 +69,15 @@ struct Simulation::Impl {
   SleepRules sleep_rules;
   SleepState sleep;
   std::vector<double> water_potential;  // J, each sphere's buoyancy potential (sleeping ones')
-  // The sleeping spheres' gravity and buoyancy potentials (J), constant while they sleep:
-  // summed again by sum_sleepers whenever spheres wake or fall asleep.
+  // The resting spheres' gravity and buoyancy potentials (J), constant while they rest:
+  // summed again by sum_sleepers whenever spheres begin or end their rest.
   double sleeping_gravity = 0, sleeping_water = 0;
   const uint8_t* asleep() const { return use_sleep ? sleep.asleep.data() : nullptr; }
   // The spheres the step moves: every one, or with sleeping ice the awake ones.
   SphereSet movers() const { return use_sleep ? awake_set(sleep) : SphereSet{nullptr, P.size()}; }
-  void sum_sleepers();  // the sums above, after spheres woke or fell asleep
+  // The spheres whose forces the step computes: every one, or the awake ones and the fringe.
+  SphereSet forced() const { return use_sleep ? force_set(sleep) : SphereSet{nullptr, P.size()}; }
+  void sum_sleepers();  // the sums above, after spheres began or ended their rest
   void rest_pairs();    // marks the runs of contact pairs at rest (model/contact_model.h)
 
   ShipPose pose(double time) const;

@@ -52,6 +52,14 @@ bool moving(const Particles& P, int i, double v2) {
   return norm2(P.vel[i]) >= v2 || norm2(P.omega[i]) * P.radius[i] * P.radius[i] >= v2;
 }
 
+// Whether a sleeping sphere's net force or torque reaches the bound it had to stay under to
+// fall asleep (sleep_pass): |F| >= m a_s or |T| >= I a_s / r.
+bool pressed(const Particles& P, int i, double a) {
+  const double m = P.mass[i], I = P.inertia[i], ri = P.radius[i];
+  return norm2(P.force[i]) >= (m * a) * (m * a) ||
+         norm2(P.torque[i]) * ri * ri >= (I * a) * (I * a);
+}
+
 // Whether sphere j, awake, disturbs a sleeping neighbour: it moves faster than the rest speed
 // (a fixed sphere: at all), or it has a broken bond.
 bool disturbs(const Particles& P, int j, double v2) {
@@ -78,6 +86,7 @@ void for_each_neighbour(const Bonds& B, const PairList& L, const SleepState& s, 
 
 void init_sleep(SleepState& s, const Bonds& B, int n) {
   s.asleep.assign(n, 0);
+  s.resting.assign(n, 0);
   s.wake.assign(n, 0);
   s.quiet.assign(n, 0);
   s.bond_start.assign(n + 1, 0);
@@ -93,6 +102,9 @@ void init_sleep(SleepState& s, const Bonds& B, int n) {
   s.awake = n;
   s.awake_list.reserve(n);
   list_awake(s);
+  s.force_list.reserve(n);
+  list_forced(s);
+  s.stale = false;
   s.awake_sum = 0;
   s.steps = 0;
 }
@@ -106,9 +118,20 @@ void list_awake(SleepState& s) {
     if (!s.asleep[i]) out[k++] = i;
 }
 
+void list_forced(SleepState& s) {
+  const int n = static_cast<int>(s.resting.size());
+  int count = 0;
+  for (int i = 0; i < n; ++i) count += !s.resting[i];
+  s.force_list.resize(static_cast<size_t>(count));  // within the room init_sleep reserved
+  int32_t* out = s.force_list.data();
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    if (!s.resting[i]) out[k++] = i;
+}
+
 void rest_bond_runs(const Bonds& B, SleepState& s) {
   const int nb = B.size(), runs = static_cast<int>(s.run_rests.size());
-  const uint8_t* asleep = s.asleep.data();
+  const uint8_t* resting = s.resting.data();
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < runs; ++r) {
     const int end = std::min(nb, (r + 1) * kRestingRun);
@@ -116,7 +139,7 @@ void rest_bond_runs(const Bonds& B, SleepState& s) {
     double e = 0;
     for (int b = r * kRestingRun; rests && b < end; ++b) {
       if (B.state[b] == kBroken) continue;
-      rests = asleep[B.i[b]] && asleep[B.j[b]];
+      rests = resting[B.i[b]] && resting[B.j[b]];
       e += B.energy0[b];  // in bond order, as bond_forces adds a sleeping bond's
     }
     s.run_rests[r] = rests;
@@ -124,14 +147,59 @@ void rest_bond_runs(const Bonds& B, SleepState& s) {
   }
 }
 
-int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
-              const ShipPose* pose, SleepState& s) {
+RestChange mark_fringe(const Bonds& B, const PairList& L, SleepState& s) {
+  const int n = static_cast<int>(s.asleep.size());
+  uint8_t* touched = s.wake.data();  // 1 = a sleeper with an awake neighbour (all 0 before)
+  const uint8_t* asleep = s.asleep.data();
+  const int32_t* awake = s.awake_list.data();
+  const int na = static_cast<int>(s.awake_list.size());
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < na; ++a)
+    for_each_neighbour(B, L, s, awake[a], [&](int k) {
+      if (asleep[k]) {
+#pragma omp atomic write
+        touched[k] = 1;
+      }
+    });
+  bool changed = false, grew = false;
+#pragma omp parallel for schedule(static) reduction(|| : changed, grew)
+  for (int i = 0; i < n; ++i) {
+    const uint8_t rests = asleep[i] && !touched[i];
+    touched[i] = 0;
+    if (rests == s.resting[i]) continue;
+    changed = true;
+    s.resting[i] = rests;
+    if (rests) {
+      grew = true;  // its runs may rest now: marked again in full below
+      continue;
+    }
+    for (int e = s.bond_start[i]; e < s.bond_start[i + 1]; ++e) {  // its bonds' runs move
+      uint8_t& run = s.run_rests[s.bond_of[e] / kRestingRun];
+#pragma omp atomic write
+      run = 0;
+    }
+    if (!s.pair_run_rests.empty())  // and its contact pairs' runs
+      for (int e = L.incidence.start[i]; e < L.incidence.start[i + 1]; ++e) {
+        uint8_t& run = s.pair_run_rests[L.incidence.item[e] / kRestingRun];
+#pragma omp atomic write
+        run = 0;
+      }
+  }
+  s.stale = false;
+  if (changed) list_forced(s);
+  if (grew) rest_bond_runs(B, s);
+  return {changed, grew};
+}
+
+WakeResult wake_pass(const Particles& P, const Bonds& B, const PairList& L, const SleepRules& r,
+                     const ShipPose* pose, SleepState& s) {
   const int n = P.size();
   const int sleeping = n - s.awake;
   ++s.steps;
-  if (sleeping == 0) {  // nothing to wake
+  if (sleeping == 0) {  // nothing to wake, and nothing rests
     s.awake_sum += 1.0;
-    return 0;
+    s.stale = false;
+    return {};
   }
   const double v2 = r.speed * r.speed;
   uint8_t* wake = s.wake.data();
@@ -145,7 +213,7 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
       bool hit = false;
       for_each_neighbour(B, L, s, i,
                          [&](int k) { hit = hit || (!asleep[k] && disturbs(P, k, v2)); });
-      wake[i] = hit;
+      if (hit) wake[i] = 1;
     }
   } else {
     // Each disturbing sphere marks its sleeping neighbours. Several may mark the same one:
@@ -164,6 +232,18 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
       });
     }
   }
+  {
+    // The fringe's forces, computed in full by the last step (a sphere that fell asleep since
+    // is still among them, with the forces it passed the sleep check with).
+    const int32_t* forced = s.force_list.data();
+    const int nf = static_cast<int>(s.force_list.size());
+    const double a = r.accel;
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < nf; ++k) {
+      const int i = forced[k];
+      if (asleep[i] && pressed(P, i, a)) wake[i] = 1;
+    }
+  }
   int woken = 0;
   const WorldBox zone = zone_world_box(r, pose);
 #pragma omp parallel for schedule(static) reduction(+ : woken)
@@ -172,24 +252,15 @@ int wake_pass(const Particles& P, const Bonds& B, const PairList& L, const Sleep
     if (wake[i] || P.broken[i] > 0 || (zone.holds(P.pos[i]) && in_hull_zone(r, pose, P.pos[i]))) {
       s.asleep[i] = 0, s.quiet[i] = 0;
       ++woken;
-      for (int e = s.bond_start[i]; e < s.bond_start[i + 1]; ++e) {  // its bonds' runs move
-        uint8_t& run = s.run_rests[s.bond_of[e] / kRestingRun];
-#pragma omp atomic write
-        run = 0;
-      }
-      if (!s.pair_run_rests.empty())  // and its contact pairs' runs
-        for (int e = L.incidence.start[i]; e < L.incidence.start[i + 1]; ++e) {
-          uint8_t& run = s.pair_run_rests[L.incidence.item[e] / kRestingRun];
-#pragma omp atomic write
-          run = 0;
-        }
     }
     wake[i] = 0;
   }
   s.awake += woken;
+  WakeResult out{woken, {}};
   if (woken > 0) list_awake(s);
+  if (woken > 0 || s.stale) out.rest = mark_fringe(B, L, s);
   s.awake_sum += static_cast<double>(s.awake) / n;
-  return woken;
+  return out;
 }
 
 double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipPose* pose,
@@ -224,7 +295,7 @@ double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipP
     ++fell;
   }
   s.awake -= fell;
-  if (fell > 0) list_awake(s), rest_bond_runs(B, s);
+  if (fell > 0) list_awake(s), s.stale = true;
   return removed;
 }
 
