@@ -117,30 +117,11 @@ void finish_range(double* lo, double* hi, bool log, bool pad, bool include_zero)
   }
 }
 
-// Major ticks, and minor ones for log axes (2..9 in each decade).
+// Major ticks, and minor ones for log axes (log_ticks).
 void ticks_for(const Axis& a, int target, std::vector<double>* major, std::vector<double>* minor) {
-  major->clear(), minor->clear();
-  if (!a.log) {
-    *major = nice_ticks(a.lo, a.hi, target);
-    return;
-  }
-  const int d0 = int(std::floor(std::log10(a.lo))), d1 = int(std::ceil(std::log10(a.hi)));
-  const int every = std::max(1, (d1 - d0 + target - 1) / std::max(1, target));
-  for (int d = d0; d <= d1; ++d) {
-    const double base = std::pow(10.0, d);
-    if (base >= a.lo * (1 - 1e-9) && base <= a.hi * (1 + 1e-9) && (d - d0) % every == 0)
-      major->push_back(base);
-    for (int k = 2; k <= 9; ++k) {
-      const double v = k * base;
-      if (v < a.lo || v > a.hi) continue;
-      // With under two decades shown, label 2 and 5 too so the axis is readable.
-      if (d1 - d0 <= 2 && (k == 2 || k == 5))
-        major->push_back(v);
-      else
-        minor->push_back(v);
-    }
-  }
-  std::sort(major->begin(), major->end());
+  if (a.log) return log_ticks(a.lo, a.hi, target, major, minor);
+  minor->clear();
+  *major = nice_ticks(a.lo, a.hi, target);
 }
 
 std::string log_label(double v) {
@@ -451,6 +432,34 @@ bool render_plot_png(const PlotSpec& spec, const std::string& path, int w, int h
   canvas->clear(1, 1, 1);
   draw_plot(canvas->overlay(), 0, 0, float(w), float(h), spec);
   return canvas->end_png(path, error);
+}
+
+void log_ticks(double lo, double hi, int target, std::vector<double>* major,
+               std::vector<double>* minor) {
+  major->clear(), minor->clear();
+  const int d0 = int(std::floor(std::log10(lo))), d1 = int(std::ceil(std::log10(hi)));
+  const int every = std::max(1, (d1 - d0 + target - 1) / std::max(1, target));
+  for (int d = d0; d <= d1; ++d) {
+    const double base = std::pow(10.0, d);
+    if (base >= lo * (1 - 1e-9) && base <= hi * (1 + 1e-9) && (d - d0) % every == 0)
+      major->push_back(base);
+    for (int k = 2; k <= 9; ++k) {
+      const double v = k * base;
+      if (v < lo || v > hi) continue;
+      // With under two decades shown, label 2 and 5 too so the axis is readable.
+      if (d1 - d0 <= 2 && (k == 2 || k == 5))
+        major->push_back(v);
+      else
+        minor->push_back(v);
+    }
+  }
+  std::sort(major->begin(), major->end());
+  if (major->size() >= 2) return;
+  // A range narrower than from one of 1, 2, 5 x 10^k to the next (21 s to 23 s, say): label
+  // it as a linear axis would, so that it still shows its numbers.
+  major->clear(), minor->clear();
+  for (double t : nice_ticks(lo, hi, target))
+    if (t > 0 && t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) major->push_back(t);
 }
 
 }  // namespace icedem::render

@@ -51,6 +51,11 @@ std::vector<double> running_mean(const std::vector<double>& x, const std::vector
 
 // "Nice" tick positions (1, 2, 5 x 10^k) covering [lo, hi], about `target` of them.
 std::vector<double> nice_ticks(double lo, double hi, int target);
+// Ticks of a log axis over [lo, hi] (lo > 0): the decades, with 2 and 5 x 10^k labelled too
+// when under two decades show, the other multiples as minor ticks; a range with fewer than two
+// of those gets the linear axis's nice ticks inside it, so every axis shows numbers.
+void log_ticks(double lo, double hi, int target, std::vector<double>* major,
+               std::vector<double>* minor);
 // Tick label: short, without trailing zeros ("0.25", "1e+06").
 std::string tick_label(double v, double step);
 

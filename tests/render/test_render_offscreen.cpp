@@ -334,5 +334,23 @@ TEST(Plot, HelpersGiveNiceTicksAndTrailingMeans) {
   EXPECT_DOUBLE_EQ(m[4], 7);  // mean of x in [3, 4]
 }
 
+// A log axis labels its decades, and 2 and 5 x 10^k when it spans under two decades; one
+// narrower than from one of those to the next (a study whose cases all took 21 s to 23 s)
+// must still show numbers: then the linear axis's ticks inside the range.
+TEST(Plot, ALogAxisLabelsDecadesAndANarrowRangeStillGetsNumbers) {
+  std::vector<double> major, minor;
+  log_ticks(0.5, 2000, 5, &major, &minor);
+  EXPECT_EQ(major, (std::vector<double>{1, 10, 100, 1000}));
+  log_ticks(3, 80, 5, &major, &minor);
+  EXPECT_EQ(major, (std::vector<double>{5, 10, 20, 50}));
+  EXPECT_FALSE(minor.empty());
+  log_ticks(21.1, 23.3, 5, &major, &minor);
+  ASSERT_GE(major.size(), 2u) << "no label on an axis from 21.1 to 23.3";
+  for (double t : major) {
+    EXPECT_GE(t, 21.1);
+    EXPECT_LE(t, 23.3);
+  }
+}
+
 }  // namespace
 }  // namespace icedem::render
