@@ -225,10 +225,10 @@ const std::vector<Key>& keys() {
            "allow run.dt above the stable limit and skip divergence checks (for tests)"),
       BOOL("run.sleep", run.sleep,
            "sleeping ice: spheres at rest far from the hull and from any crack skip their force "
-           "work until a wave, a contact or a break reaches them (scenes with a ship)"),
+           "work until a wave, a contact, a push or a break reaches them (scenes with a ship)"),
       NUM("run.sleep_speed", run.sleep_speed, "m/s", positive(),
-          "sleeping ice: below this speed a sphere is at rest; a neighbour faster than it wakes "
-          "a sleeping one"),
+          "sleeping ice: below this speed a sphere is at rest, and below m v_s / 0.2 s its "
+          "force; a neighbour faster than it, or a force past that bound, wakes a sleeping one"),
   };
   return k;
 }
