@@ -6,7 +6,7 @@
 # (tests/sanitizer/lsan-gl-drivers.supp, set by tests/CMakeLists.txt), and leak checking is off
 # for the window binary alone (tests/render/test_gui.cpp says why). Debian's ImGui GL loader is
 # built without UBSan's bounds check (app/render/CMakeLists.txt says why).
-# Sixteen long runs are left to the normal build, each named with the sibling test through which
+# Eighteen long runs are left to the normal build, each named with the sibling test through which
 # the sanitizers see its code, in tests/sanitizer/normal-build-only.txt; the pass fits in CI.
 # ICEDEM_TEST_SHORT=1 makes the three longest run-based tests (the energy budget pair and the
 # determinism test) simulate less time, with the same assertions, and the virtual laboratory's
