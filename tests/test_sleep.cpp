@@ -537,10 +537,12 @@ TEST(SleepingIce, TheRunReportsTheActiveFractionAndRunSleepFalseTurnsItOff) {
 // a tenth of the ship's. The ice beyond the hull's zone is pushed slower than the rest speed,
 // so only the force rule wakes it; without it, it stood as a wall, and the resistance rose
 // up to 5.3 % above the run without sleeping (measured when the rule was built). With it,
-// every row's resistance must be that of the run without sleeping within 0.5 %: the cover
-// slept at its floating equilibrium, so the freeze itself changed nothing, and each sleeper
-// wakes within a step of being loaded past m a_s (6 N here, against a resistance of 49 kN at
-// the first row after contact). Measured: 1.8e-5.
+// every row's resistance must be that of the run without sleeping within 0.5 %. The bound: the
+// cover slept at its floating equilibrium, so the freeze itself changed nothing; what a sleeper
+// can hold against the push is below m a_s (970 kg/m^3 x (0.2 m)^3 x 0.75 m/s^2 = 5.8 N for these
+// cells), and only the fringe, one row across the sheet (15 spheres in each of its 2 layers), holds
+// it while the push reaches it: 30 x 5.8 N = 175 N, 0.36 % of the 49 kN of the first row after
+// contact, less of the later rows. Measured: 1.8e-5.
 TEST(SleepingIce, ASlowPushThroughStiffIceWakesTheIceAheadAndGivesTheResistanceOfNoSleeping) {
   const auto d = temp_dir("sleep-push");
   const std::string scene = source("tests/scenes/sleep-push.toml");

@@ -60,6 +60,19 @@ bool pressed(const Particles& P, int i, double a) {
          norm2(P.torque[i]) * ri * ri >= (I * a) * (I * a);
 }
 
+// Lists, ascending, the spheres whose flag is 0 (the awake ones, or those not resting), within
+// the room init_sleep reserved: nothing is allocated in a step.
+void list_unflagged(const std::vector<uint8_t>& flag, std::vector<int32_t>& out) {
+  const int n = static_cast<int>(flag.size());
+  int count = 0;
+  for (int i = 0; i < n; ++i) count += !flag[i];
+  out.resize(static_cast<size_t>(count));
+  int32_t* o = out.data();
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    if (!flag[i]) o[k++] = i;
+}
+
 // Whether sphere j, awake, disturbs a sleeping neighbour: it moves faster than the rest speed
 // (a fixed sphere: at all), or it has a broken bond.
 bool disturbs(const Particles& P, int j, double v2) {
@@ -110,23 +123,11 @@ void init_sleep(SleepState& s, const Bonds& B, int n) {
 }
 
 void list_awake(SleepState& s) {
-  const int n = static_cast<int>(s.asleep.size());
-  s.awake_list.resize(static_cast<size_t>(s.awake));  // within the room init_sleep reserved
-  int32_t* out = s.awake_list.data();
-  int k = 0;
-  for (int i = 0; i < n; ++i)
-    if (!s.asleep[i]) out[k++] = i;
+  list_unflagged(s.asleep, s.awake_list);
 }
 
 void list_forced(SleepState& s) {
-  const int n = static_cast<int>(s.resting.size());
-  int count = 0;
-  for (int i = 0; i < n; ++i) count += !s.resting[i];
-  s.force_list.resize(static_cast<size_t>(count));  // within the room init_sleep reserved
-  int32_t* out = s.force_list.data();
-  int k = 0;
-  for (int i = 0; i < n; ++i)
-    if (!s.resting[i]) out[k++] = i;
+  list_unflagged(s.resting, s.force_list);
 }
 
 void rest_bond_runs(const Bonds& B, SleepState& s) {
