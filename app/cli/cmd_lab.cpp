@@ -1,5 +1,5 @@
-// `icedem lab SCENE --test three-point-bending|cantilever|compression`: the virtual ice
-// laboratory (lab/lab_test.h). Cuts a specimen from the scene's packing at its particle size,
+// `icedem lab SCENE --test three-point-bending|cantilever|compression|floating-edge`: the virtual
+// ice laboratory (lab/lab_test.h). Cuts a specimen from the scene's packing at its particle size,
 // loads it as the standard test does and writes the load-displacement curve (curve.csv,
 // curve.png), the measured strength and modulus (lab.json) and a picture of the failed
 // specimen (specimen.png, drawn by the renderer).
@@ -32,7 +32,31 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
                    {"thickness_m", r.thickness},
                    {compression ? "gauge_m" : "lever_m", compression ? 0.6 * r.length : r.lever},
                    {"angle_deg", o.angle_deg}};
+  if (r.test == LabTest::kFloatingEdge) {
+    // Hetenyi's semi-infinite floating beam under an edge load, measured and predicted.
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    const double rho_w = p.water.density, g = p.run.gravity, h = r.thickness, b = r.width;
+    nlohmann::json e;
+    e["edge_stiffness_n_per_m"] = num(r.edge_stiffness);
+    e["beta_from_stiffness_per_m"] = num(r.beta);
+    e["beta_from_shape_per_m"] = num(r.beta_shape);
+    e["crack_distance_m"] = num(r.crack_distance);
+    e["first_break_distance_m"] = num(r.first_break_distance);
+    e["loader_width_m"] = o.loader_width > 0 ? std::min(o.loader_width, b) : b;
+    // The closed forms on the material the scene gives (ice.youngs_modulus,
+    // ice.flexural_strength), where it gives it.
+    if (p.ice.youngs_modulus > 0) {
+      const double beta = std::pow(3 * rho_w * g / (p.ice.youngs_modulus * h * h * h), 0.25);
+      e["hetenyi"]["beta_per_m"] = beta;
+      e["hetenyi"]["edge_stiffness_n_per_m"] = rho_w * g * b / (2 * beta);
+      e["hetenyi"]["crack_distance_m"] = 0.25 * kPi / beta;
+      if (p.ice.flexural_strength > 0)
+        e["hetenyi"]["failure_load_n"] = p.ice.flexural_strength * b * h * h * beta / 1.934;
+    }
+    j["floating_edge"] = e;
+  }
   j["loading_rate_m_per_s"] = r.rate;
+  j["impact"] = o.speed > 0;
   j["packing"] = p.ice.packing;
   j["particles"] = r.particles;
   j["bonds"] = r.bonds;
@@ -78,18 +102,20 @@ Chart lab_chart(const std::vector<LabResult>& results, const std::string& title)
 int cmd_lab(int argc, char** argv) {
   app::Args args(
       "icedem lab",
-      "icedem lab SCENE --test three-point-bending|cantilever|compression [--out DIR]",
+      "icedem lab SCENE --test three-point-bending|cantilever|compression|floating-edge [--out "
+      "DIR]",
       "The virtual ice laboratory: cuts a specimen from SCENE's packing at its particle size "
       "and loads\n"
       "it as the standard test does (three-point bending and compression dry and free of "
       "gravity, the\n"
-      "cantilever floating in situ). Writes curve.csv, curve.png, lab.json (strength and "
+      "cantilever floating in situ; floating-edge: a long floating beam pressed down at its edge,\n"
+      "against Hetenyi's semi-infinite beam). Writes curve.csv, curve.png, lab.json (strength and "
       "modulus, Pa)\n"
       "and specimen.png into DIR. A scene that gives the ice by its measured properties is "
       "calibrated\n"
       "first (as icedem run does). Exit codes: 0 done, 2 bad input.");
   args.positional("SCENE", "scene file (TOML)");
-  args.option("test", "NAME", "", "three-point-bending, cantilever or compression");
+  args.option("test", "NAME", "", "three-point-bending, cantilever, compression or floating-edge");
   args.option("out", "DIR", "out/lab-<test>", "output folder");
   args.option("set", "KEY=VALUE", "", "override a scene key", true);
   args.option("angle", "DEG", "0", "the specimen's axis against the cover's x axis (anisotropy)");
@@ -97,6 +123,10 @@ int cmd_lab(int argc, char** argv) {
               "specimen length (m): the span plus 2 h, the free length, or the prism's length");
   args.option("width", "M", "standard", "specimen width (m); standard max(2 h, 8 d)");
   args.option("seed-offset", "N", "0", "random packing: use the realisation ice.seed + N");
+  args.option("speed", "M/S", "quasi-static",
+              "the loader's speed from the start, as a hull meets the ice (an impact test)");
+  args.option("loader-width", "M", "the beam's",
+              "floating-edge: the loader's width across the beam (m), centred: a patch load");
   LabOptions o;
   std::string out;
   Params p;
@@ -105,7 +135,8 @@ int cmd_lab(int argc, char** argv) {
     if (!args.parse(argc, argv)) return app::kExitOk;
     if (!parse_lab_test(args.get("test"), &o.test))
       throw app::ArgError(
-          "icedem lab: --test must be three-point-bending, cantilever or compression (got '" +
+          "icedem lab: --test must be three-point-bending, cantilever, compression or "
+          "floating-edge (got '" +
           args.get("test") + "')");
     o.angle_deg = args.number("angle");
     if (args.has("length")) o.length = args.number("length");
@@ -115,6 +146,16 @@ int cmd_lab(int argc, char** argv) {
     if (args.has("width") && !(o.width > 0))
       throw app::ArgError("icedem lab: --width must be > 0 (m)");
     o.seed_offset = args.integer("seed-offset");
+    if (args.has("speed")) {
+      o.speed = args.number("speed");
+      if (!(o.speed > 0)) throw app::ArgError("icedem lab: --speed must be > 0 (m/s)");
+    }
+    if (args.has("loader-width")) {
+      if (o.test != LabTest::kFloatingEdge)
+        throw app::ArgError("icedem lab: --loader-width is for --test floating-edge only");
+      o.loader_width = args.number("loader-width");
+      if (!(o.loader_width > 0)) throw app::ArgError("icedem lab: --loader-width must be > 0 (m)");
+    }
     out = args.has("out") ? args.get("out") : std::string("out/lab-") + lab_test_name(o.test);
     p = app::material_params(args.get("SCENE"), args.all("set"), &mat);
   } catch (const app::ArgError& e) {
@@ -172,6 +213,11 @@ int cmd_lab(int argc, char** argv) {
       lab_test_name(o.test), compression ? "compressive strength" : "flexural strength",
       r.strength / 1e6, r.modulus / 1e9, r.peak_force / 1e3, r.length, r.width, r.thickness,
       r.particles, r.bonds_broken, r.bonds, r.wall_seconds, out.c_str());
+  if (o.test == LabTest::kFloatingEdge)
+    std::printf(
+        "floating edge: stiffness %.4g N/m, beta %.4g 1/m (shape %.4g); crack at %.3g m from the "
+        "load (first break %.3g m), Hetenyi's pi/(4 beta) %.3g m\n",
+        r.edge_stiffness, r.beta, r.beta_shape, r.crack_distance, r.first_break_distance, r.lever);
   return app::kExitOk;
 }
 

@@ -25,7 +25,9 @@ struct Geometry {
   double support_a = 0, support_b = 0;  // three-point bending: the supports' x
 };
 
-Geometry geometry(LabTest test, double h, double d, const LabOptions& o) {
+// beta (1/m): Hetenyi's wavenumber of the floating beam, estimated before the test (the
+// floating-edge beam's length follows from it).
+Geometry geometry(LabTest test, double h, double d, double beta, const LabOptions& o) {
   Geometry g{};
   // At least eight particles across: a narrower beam of one random layer holds two or three,
   // and its strength then scatters by 50 % between realisations; at eight, by 13 to 26 %
@@ -55,23 +57,17 @@ Geometry geometry(LabTest test, double h, double d, const LabOptions& o) {
       g.length = o.length > 0 ? o.length : 2.5 * g.width;
       g.lever = g.length;
       break;
+    case LabTest::kFloatingEdge:
+      // Long enough to stand for a semi-infinite beam: at beta x = 1.5 pi the edge load's
+      // deflection has decayed to exp(-1.5 pi) = 0.9 % of its value at the edge, so the free far
+      // end changes the edge's deflection by about that.
+      g.width = o.width > 0 ? o.width : b;
+      g.length = o.length > 0 ? o.length : 1.5 * kPi / beta;
+      g.load_x = 0.5 * d;           // on the first particles in from the edge x = 0
+      g.lever = 0.25 * kPi / beta;  // where the moment peaks, from the load
+      break;
   }
   return g;
-}
-
-// Least-squares slope of y against x over the samples with lo <= y <= hi before index end.
-double slope(const std::vector<double>& x, const std::vector<double>& y, size_t end, double lo,
-             double hi) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
-  for (size_t k = 0; k < end; ++k) {
-    if (y[k] < lo || y[k] > hi) continue;
-    sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
-    ++n;
-  }
-  if (n < 3) return NAN;
-  const double den = n * sxx - sx * sx;
-  return den != 0 ? (n * sxy - sx * sy) / den : NAN;
 }
 
 }  // namespace
@@ -80,6 +76,7 @@ bool parse_lab_test(const std::string& name, LabTest* test) {
   if (name == "three-point-bending") return *test = LabTest::kThreePointBending, true;
   if (name == "cantilever") return *test = LabTest::kCantilever, true;
   if (name == "compression") return *test = LabTest::kCompression, true;
+  if (name == "floating-edge") return *test = LabTest::kFloatingEdge, true;
   return false;
 }
 
@@ -91,6 +88,8 @@ const char* lab_test_name(LabTest test) {
       return "cantilever";
     case LabTest::kCompression:
       return "compression";
+    case LabTest::kFloatingEdge:
+      return "floating-edge";
   }
   return "";
 }
@@ -108,8 +107,24 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   } serial;
   const double h = scene.ice.thickness;
   // The packing the scene makes, over a plate that holds the specimen at its angle.
+  const bool floating = o.test == LabTest::kCantilever || o.test == LabTest::kFloatingEdge;
+  const double rho = scene.ice.density, rho_w = scene.water.density, grav = scene.run.gravity;
+  if (o.test == LabTest::kFloatingEdge &&
+      !(scene.water.enabled && grav > 0 && rho > 0 && rho < rho_w))
+    throw std::invalid_argument(
+        "the floating-edge test floats its beam: it needs water.enabled = true, run.gravity > 0 "
+        "and 0 < ice.density < water.density");
+  // The sheet's modulus before the test: the measured one the scene gives, else the cubic
+  // lattice's E_b pi lambda^2 / 4 (used for the floating beam's length and the loading rate).
+  const double lam = scene.bond.radius_ratio;
+  const double E_est = scene.ice.youngs_modulus > 0
+                           ? scene.ice.youngs_modulus
+                           : std::max(scene.bond.modulus * kPi * lam * lam / 4, 1.0);
+  // Hetenyi's wavenumber, (3 rho_w g / (E h^3))^(1/4) (1/m).
+  const double beta_est =
+      floating ? std::pow(3 * rho_w * grav / (E_est * h * h * h), 0.25) : 1.0 / h;
   PackingSpec spec = packing_spec(scene.ice);
-  Geometry g = geometry(o.test, h, count_packing(spec).diameter, o);
+  Geometry g = geometry(o.test, h, count_packing(spec).diameter, beta_est, o);
   spec.seed += static_cast<uint64_t>(o.seed_offset);
   const double th = o.angle_deg * kPi / 180, c = std::cos(th), s = std::sin(th);
   // A lattice specimen along x is the packing's own plate (whole cells); any other is cut from a
@@ -164,11 +179,9 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   p.ship.enabled = false;
   p.boundary.enabled = false;
   p.contact.enabled = true;
-  const bool floating = o.test == LabTest::kCantilever;
   p.water.enabled = floating && scene.water.enabled;
   p.run.gravity = floating ? scene.run.gravity : 0.0;
   p.run.dt = 0;
-  const double rho = scene.ice.density;
   const double z0 =
       p.water.enabled && rho < p.water.density ? p.water.level - rho / p.water.density * h : 0.0;
 
@@ -222,8 +235,15 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
       if (std::abs(pos[q].x - x_nominal) < best)
         best = std::abs(pos[q].x - x_nominal), x = pos[q].x;
     }
+    // The loading roller spans the width, or the loader's width centred on it (a patch load).
+    const double span = moving && o.loader_width > 0 ? std::min(o.loader_width, g.width) : g.width;
+    const int ml = span < g.width ? std::max(1, static_cast<int>(std::ceil(span / pitch)) + 1) : my;
     std::vector<Vec3> at;
-    for (int k = 0; k < my; ++k) at.push_back({x, g.width * k / (my - 1.0 + (my == 1)), 0});
+    for (int k = 0; k < ml; ++k)
+      at.push_back({x,
+                    0.5 * (g.width - span) + span * k / (ml - 1.0 + (ml == 1)) +
+                        (ml == 1 ? 0.5 * span : 0.0),
+                    0});
     const double z = touch(at, 2, sign);
     if (!std::isfinite(z))
       throw std::invalid_argument(std::string("the ") + lab_test_name(o.test) +
@@ -251,6 +271,9 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     case LabTest::kCantilever:
       g.load_x = roller(g.load_x, +1, true);
       g.lever = g.load_x - g.root;
+      break;
+    case LabTest::kFloatingEdge:
+      g.load_x = roller(g.load_x, +1, true);
       break;
     case LabTest::kCompression: {
       const int mz = std::max(1, static_cast<int>(std::ceil(h / pitch)) + 1);
@@ -309,7 +332,6 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   // failed within a few periods would be loaded dynamically, and compression, whose cracks grow
   // before the peak, then reads strong. The weaker strength, not the stronger, so that raising
   // the shear strength far past what limits the prism does not speed its loading.
-  const double lam = p.bond.radius_ratio;
   const double E = std::max(p.bond.modulus * kPi * lam * lam / 4, 1.0);
   const double sigma = std::max(o.test == LabTest::kCompression
                                     ? 2 * std::min(p.bond.strength, p.bond.shear_strength)
@@ -330,9 +352,20 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
       omega = kPi / L * std::sqrt(E / rho);
       delta_f = sigma / E * L;
       break;
+    case LabTest::kFloatingEdge:
+      // The free floating beam's lowest modes, heave and pitch, are its rigid motions on the
+      // water's spring: omega0 = sqrt(rho_w g / (rho_i h)). The edge's deflection at Hetenyi's
+      // failure load P_f = sigma_f b h^2 beta / 1.934: w(0) = 2 P_f beta / (rho_w g b).
+      omega = std::sqrt(rho_w * grav / (rho * h));
+      delta_f = 2 * sigma * h * h * beta_est * beta_est / (1.934 * rho_w * grav);
+      break;
   }
-  const double period = 2 * kPi / omega, t_fail = o.periods * period;
-  const double v = delta_f / t_fail;
+  // A loader speed given (an impact, as a hull's): the loader meets the specimen at that speed,
+  // with no ramp; the samples still cover the elastic estimate of failure in 100 steps.
+  const double period = 2 * kPi / omega;
+  const double v = o.speed > 0 ? o.speed : delta_f / (o.periods * period);
+  const double t_fail = delta_f / v;
+  const double ramp_time = o.speed > 0 ? 0.0 : kRampPeriods * period;
   const double speed = o.test == LabTest::kCompression ? 0.5 * v : v;  // two platens close at v
 
   LabResult res;
@@ -377,11 +410,18 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     const double a = x - g.root;
     return a <= L ? a * a * (3 * L - a) / 6 : L * L * (2 * L + 3 * (a - L)) / 6;
   };
+  // The floating edge: the deflection w(x) = w(0) exp(-u) cos(u), u = beta (x - x_load), is
+  // 1 - u + u^3 / 3 - ...: a line to second order. So a line fitted over the free particles with
+  // 0 < u <= 0.4 gives the edge's deflection w(0) as its intercept (the cubic term shifts it by
+  // under 0.3 %) and beta as minus its slope over the intercept.
+  const double edge_reach = 0.4 / beta_est;
+  const bool edge = o.test == LabTest::kFloatingEdge;
   std::vector<int> fit;
   for (int q = 0; q < n_spec; ++q) {
     if (Q.flags[q] & kFixed) continue;
     if (o.test == LabTest::kCompression && std::abs(Q.pos[q].x - 0.5 * g.length) > 0.3 * g.length)
       continue;
+    if (edge && !(Q.pos[q].x > g.load_x && Q.pos[q].x - g.load_x <= edge_reach)) continue;
     bool touched = false;
     for (size_t k = 0; k < lpos.size() && !touched; ++k)
       touched = norm(Q.pos[q] - Q.pos[n_spec + static_cast<int>(k)]) < 1.05 * (Q.radius[q] + rl);
@@ -425,8 +465,22 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     return c3[m - 1];
   };
   const double x_scale = g.length, s_scale = std::max(std::abs(shape(g.load_x)), 1e-300);
-  // The fitted coefficient: C = P / (E I) (bending) or the strain eps (compression).
+  // The floating edge's fitted line: intercept w(0) and slope (m, -).
+  auto edge_line = [&](double* slope_out) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int q : fit) {
+      const double u = x0[q].x - g.load_x, w = x0[q].z - Q.pos[q].z;
+      sx += u, sy += w, sxx += u * u, sxy += u * w;
+    }
+    const double n = static_cast<double>(fit.size()), den = n * sxx - sx * sx;
+    const double b1 = den != 0 ? (n * sxy - sx * sy) / den : 0;
+    if (slope_out) *slope_out = b1;
+    return (sy - b1 * sx) / n;
+  };
+  // The fitted coefficient: C = P / (E I) (bending), the strain eps (compression) or the edge's
+  // deflection w(0) (floating edge).
   auto measure = [&]() {
+    if (edge) return edge_line(nullptr);
     if (o.test == LabTest::kCompression)
       return -solve([&](int q, double* fv) { fv[0] = 1, fv[1] = x0[q].x; },
                     [&](int q) { return Q.pos[q].x - x0[q].x; }, 2);
@@ -456,6 +510,11 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   // scattering 0.33 to 0.92 MPa over 36 beams of one bond strength). The averaging also
   // keeps out the spike of a broken beam's elastic snap-back into the loader. The run stops
   // two periods after the fall (the picture shows the open crack).
+  std::vector<double> shape_beta;  // floating edge: beta from the deflection's shape, per sample
+  // Broken through: the load falls below half its peak. A floating beam's broken piece still
+  // floats under the loader and carries about 3/4 of the peak (measured: 59 kN falling to 41
+  // to 48 kN on one cubic layer), so there the fall is to 0.85 of the peak.
+  const double fall = edge ? 0.85 : 0.5;
   const double sample_every = t_fail / 100;
   double next_sample = sample_every, t_peak = 0, disp = 0, f_sum = 0;
   long long f_steps = 0;
@@ -463,7 +522,7 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   bool failed = false;
   double t_failed = 0;
   while (sim.time() < t_max) {
-    const double ramp = std::min(1.0, sim.time() / (kRampPeriods * period));
+    const double ramp = ramp_time > 0 ? std::min(1.0, sim.time() / ramp_time) : 1.0;
     for (const Row& r : rows)
       for (int q : r.index) sim.set_velocity(q, r.dir * (speed * ramp));
     sim.step();
@@ -481,11 +540,17 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
       // the shortening over the fitted middle of the prism (eps times 0.6 of its length).
       const double c_now = measure();
       res.deflection.push_back(o.test == LabTest::kCompression ? c_now * 0.6 * g.length
+                               : edge                          ? c_now
                                                                : c_now * shape(g.load_x));
+      if (edge) {  // the shape's beta at this sample; its median over the elastic part, below
+        double b1 = 0;
+        const double w0 = edge_line(&b1);
+        shape_beta.push_back(w0 > 0 ? -b1 / w0 : NAN);
+      }
       res.force.push_back(mean_f);
       if (!failed) {
         if (mean_f > res.peak_force) res.peak_force = mean_f, t_peak = sim.time();
-        if (res.peak_force > 0 && mean_f < 0.5 * res.peak_force)
+        if (res.peak_force > 0 && mean_f < fall * res.peak_force)
           failed = true, t_failed = sim.time();
       }
     }
@@ -505,16 +570,74 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     case LabTest::kCompression:
       res.strength = res.peak_force / (b * h);
       break;
+    case LabTest::kFloatingEdge:
+      break;  // below, once beta is measured
   }
   // Modulus from the elastic part of the curve: loads from 10 % to 50 % of the peak, before it.
   size_t end = 0;
   while (end < res.t.size() && res.t[end] <= t_peak) ++end;
-  const double k =
-      slope(res.deflection, res.force, end, 0.1 * res.peak_force, 0.5 * res.peak_force);
+  // The floating edge's foundation is linear only while the loaded edge stays above water:
+  // once its deflection passes the freeboard, the water floods the top, the buoyancy of the
+  // part pushed under stops growing, and the edge softens (measured: half Hetenyi's stiffness
+  // at 10 to 50 % of the peak, which comes at 15 times the freeboard). Its elastic slope is
+  // therefore fitted over deflections of 10 % to 60 % of the freeboard h (1 - rho_i / rho_w),
+  // and below half the peak load (the other tests take 10 % to 50 % of the peak).
+  const double freeboard = h * (1 - rho / rho_w);
+  std::vector<char> elastic_sample(res.t.size(), 0);
+  for (size_t q = 0; q < end; ++q)
+    elastic_sample[q] =
+        res.force[q] <= 0.5 * res.peak_force &&
+        (edge ? res.deflection[q] >= 0.1 * freeboard && res.deflection[q] <= 0.6 * freeboard
+              : res.force[q] >= 0.1 * res.peak_force);
+  double k = NAN;
+  {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (size_t q = 0; q < end; ++q) {
+      if (!elastic_sample[q]) continue;
+      const double x = res.deflection[q], y = res.force[q];
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+      ++n;
+    }
+    const double den = n * sxx - sx * sx;
+    if (n >= 3 && den != 0) k = (n * sxy - sx * sy) / den;
+  }
   const double I = b * h * h * h / 12;
   // Bending: the deflection axis is C s(x_load), C = P / (E I); compression: eps 0.6 length.
   res.modulus =
       o.test == LabTest::kCompression ? k / (b * h) * (0.6 * g.length) : k * shape(g.load_x) / I;
+  if (edge) {
+    // Hetenyi: w(0) = 2 P beta / (rho_w g b), so the edge's stiffness k = dP/dw(0) gives beta =
+    // rho_w g b / (2 k), and beta = (3 rho_w g / (E h^3))^(1/4) gives E; the moment's peak
+    // 0.3224 P / beta gives sigma_f = 6 M / (b h^2) = 1.934 P_f / (b h^2 beta).
+    res.edge_stiffness = k;
+    res.beta = k > 0 ? rho_w * grav * b / (2 * k) : NAN;
+    res.modulus = 3 * rho_w * grav / (std::pow(res.beta, 4) * h * h * h);
+    res.strength = 1.934 * res.peak_force / (b * h * h * res.beta);
+    res.lever = 0.25 * kPi / res.beta;
+    std::vector<double> elastic;  // the shape's beta over the elastic samples
+    for (size_t q = 0; q < end; ++q)
+      if (elastic_sample[q] && std::isfinite(shape_beta[q])) elastic.push_back(shape_beta[q]);
+    if (!elastic.empty()) {
+      std::sort(elastic.begin(), elastic.end());
+      res.beta_shape = elastic[elastic.size() / 2];
+    }
+    // The crack: the bonds broken up to failure, by their distance from the load.
+    const Bonds& Bd = sim.bonds();
+    std::vector<double> xs;
+    double first_t = INFINITY;
+    for (int e = 0; e < Bd.size(); ++e) {
+      const double tb = Bd.break_time[e];
+      if (tb < 0 || tb > t_failed) continue;
+      const double xm = 0.5 * (x0[Bd.i[e]].x + x0[Bd.j[e]].x) - g.load_x;
+      xs.push_back(xm);
+      if (tb < first_t) first_t = tb, res.first_break_distance = xm;
+    }
+    if (!xs.empty()) {
+      std::sort(xs.begin(), xs.end());
+      res.crack_distance = xs[xs.size() / 2];
+    }
+  }
   if (at_end) at_end(sim);
   res.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -22,6 +22,16 @@
 //     between two platens closing at a constant rate. sigma_c = P / (b h); E from the slope of
 //     stress against the strain of the middle 60 % of the length (an extensometer, free of
 //     the platens' seat).
+//   floating edge (in situ, floating; issue 14 item 5's closed form): a beam of width b and
+//     length 1.5 pi / beta (Hetenyi's beta = (3 rho_w g / (E h^3))^(1/4), E the scene's
+//     ice.youngs_modulus or the lattice's estimate), free at both ends; a roller presses down
+//     on the first particles in from one end, across the width (or over `loader_width`, a patch
+//     load), quasi-statically or, given `speed`, at that speed from the first step (an impact,
+//     as a bow meets the edge). Hetenyi's semi-infinite beam: w(0) = 2 P beta / (rho_w g b), so
+//     the edge's stiffness gives beta and E; the largest moment 0.3224 P / beta at pi / (4 beta)
+//     gives sigma_f = 1.934 P_f / (b h^2 beta); the crack is where the bonds broke by failure.
+//     The foundation is linear only while the loaded edge is above water (the stiffness is
+//     fitted below the freeboard); past it the edge floods and the crack moves out.
 // The beams' deflection is fitted over all their free particles to beam theory's shape plus a
 // rigid motion (lab_test.cpp says how), so a particle pressed in under a roller weighs little.
 // The rollers and platens are rows of overlapping fixed spheres of diameter h, each seated on
@@ -43,7 +53,7 @@ namespace icedem {
 
 class Simulation;
 
-enum class LabTest { kThreePointBending, kCantilever, kCompression };
+enum class LabTest { kThreePointBending, kCantilever, kCompression, kFloatingEdge };
 bool parse_lab_test(const std::string& name, LabTest* test);
 const char* lab_test_name(LabTest test);
 
@@ -52,6 +62,8 @@ struct LabOptions {
   double angle_deg = 0;          // the specimen's axis against the cover's x axis (anisotropy)
   double length = 0, width = 0;  // m, overrides of the standard specimen (0 = standard)
   int seed_offset = 0;           // random packing: realisation ice.seed + seed_offset
+  double speed = 0;  // m/s, the loader's speed from the first step (an impact); 0 = quasi-static
+  double loader_width = 0;  // m, floating edge: the loader's width, centred (0 = the beam's)
   double periods =
       10;  // the elastic estimate of failure comes after this many periods of the lowest mode
 };
@@ -68,6 +80,11 @@ struct LabResult {
   double peak_force = 0;  // N
   double strength = 0;    // Pa: flexural (bending tests) or compressive
   double modulus = 0;     // Pa, from the elastic slope
+  // Floating edge (NAN until measured): the edge's stiffness dP/dw(0) (N/m) and Hetenyi's
+  // beta from it (1/m); beta from the deflection's shape near the load (1/m); the median
+  // distance from the load of the bonds broken up to failure, and of the first (m).
+  double edge_stiffness = NAN, beta = NAN, beta_shape = NAN;
+  double crack_distance = NAN, first_break_distance = NAN;
   // The load-displacement curve, one sample per 1 % of the estimated failure time.
   std::vector<double> t, displacement, deflection, force;  // s, m (loader), m (specimen's own), N
 };

@@ -1,0 +1,120 @@
+// The floating-edge test (lab/lab_test.h): a long floating beam pressed down at its edge, held
+// against Hetenyi's semi-infinite beam on an elastic foundation (validation.md, "Beams"):
+// beta = (3 rho_w g / (E h^3))^(1/4), w(0) = 2 P beta / (rho_w g b), the largest moment
+// 0.3224 P / beta at x = pi / (4 beta), failure at P_f = sigma_f b h^2 beta / 1.934.
+//
+// The beams are simple cubic layers of 0.6 m ice with bonds of E_b = 2 GPa, so the bending
+// modulus E and the flexural strength sigma_f that the closed forms take are the three-point
+// bending test's on the same packing, and the strength is uniform along the beam. Hetenyi's
+// foundation is linear: it holds while the loaded edge stays above water. Ice of 970 kg/m^3
+// has a freeboard of 3.2 cm, and at failure the edge is 15 times deeper and flooded (the lab
+// measures its stiffness below the freeboard; lab_test.cpp). These tests therefore use a test
+// material of 500 kg/m^3 (freeboard 0.31 m) with bonds of 0.3 MPa, which fails with its edge
+// 0.07 m down, above water, so that the closed form's foundation is the model's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lab/lab_test.h"
+#include "run_helpers.h"
+
+namespace icedem::test {
+namespace {
+
+Params light_cubic(int layers) {
+  Params p;
+  p.ice.packing = "cubic";
+  p.ice.thickness = 0.6;
+  p.ice.layers = layers;
+  p.ice.particle_diameter = 0.6 / layers;
+  p.ice.density = 500;
+  p.bond.modulus = 2e9;
+  p.bond.strength = p.bond.shear_strength = 0.3e6;
+  return p;
+}
+
+// One layer: the standard width, eight particles. Two layers: four particles across (1.2 m),
+// half the standard's eight, as a lattice's strength does not scatter across its width; it
+// halves a test that is the suite's longest.
+double width_of(int layers) {
+  return layers == 1 ? 0 : 1.2;
+}
+
+LabResult run(const Params& p, LabTest t, double width, double speed = 0) {
+  LabOptions o;
+  o.test = t;
+  o.width = width;
+  o.speed = speed;
+  return run_lab_test(p, o);
+}
+
+double hetenyi_beta(const Params& p, double E) {
+  const double h = p.ice.thickness;
+  return std::pow(3 * p.water.density * p.run.gravity / (E * h * h * h), 0.25);
+}
+
+}  // namespace
+
+// Quasi-static (failure after 10 heave periods of the floating beam), on one and two cubic
+// layers (under the sanitizers, one):
+// - the edge's stiffness dP/dw(0) is Hetenyi's rho_w g b / (2 beta) within 7 %. beta goes as
+//   E^(-1/4), so the bending modulus's own error (4 %, Lab.BendingOverAxial...) moves it 1 %;
+//   the free far end, 1.5 pi / beta away, about 1 %. Measured +4.8 % and +2.7 %: the beam's
+//   secant stiffness rises by 5 % from 4 mm to 65 mm of deflection on one layer (with or without
+//   contacts between the spheres), a stiffening of the coarse lattice that falls with the
+//   resolution and whose cause I have not found; the bound holds it.
+// - beta from the deflection's shape near the load is Hetenyi's within 6 %: the straight line
+//   fitted over beta x <= 0.4 to exp(-u) cos(u) = 1 - u + u^3 / 3 reads beta 4 % low by itself.
+// - the failure load is sigma_f b h^2 beta / 1.934 within 8 % (measured -5.2 % and +0.4 %:
+//   the moment's peak is flat, and the section that breaks carries it over a spacing);
+// - the crack opens where the moment peaks: within 0.7 to 1.35 times pi / (4 beta), the range
+//   over which exp(-u) sin(u) stays within 5 % of its peak 0.3224, measured 0.99 of it on both.
+TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicLayers) {
+  for (int n : {1, 2}) {
+    if (short_runs() && n > 1) break;
+    const Params p = light_cubic(n);
+    const LabResult bend = run(p, LabTest::kThreePointBending, width_of(n));
+    const LabResult e = run(p, LabTest::kFloatingEdge, width_of(n));
+    const double beta = hetenyi_beta(p, bend.modulus), h = p.ice.thickness;
+    const double k = p.water.density * p.run.gravity * e.width / (2 * beta);
+    const double pf = bend.strength * e.width * h * h * beta / 1.934;
+    const double x_peak = 0.25 * kPi / beta;
+    std::printf(
+        "[lab] floating edge, %d layer(s): E_bend %.4g Pa; stiffness %.4g N/m, Hetenyi %.4g "
+        "(%+.2f %%); beta from the shape %.4g 1/m, Hetenyi %.4g; P_f %.4g N, Hetenyi %.4g (%+.2f "
+        "%%); crack %.3g m from the load, pi/(4 beta) %.3g m; %lld steps, %.1f s\n",
+        n, bend.modulus, e.edge_stiffness, k, 100 * (e.edge_stiffness / k - 1), e.beta_shape, beta,
+        e.peak_force, pf, 100 * (e.peak_force / pf - 1), e.crack_distance, x_peak, e.steps,
+        e.wall_seconds);
+    EXPECT_NEAR(e.edge_stiffness, k, 0.07 * k) << n << " layers";
+    EXPECT_NEAR(e.beta_shape, beta, 0.06 * beta) << n << " layers";
+    EXPECT_NEAR(e.peak_force, pf, 0.08 * pf) << n << " layers";
+    EXPECT_GE(e.crack_distance, 0.7 * x_peak) << n << " layers";
+    EXPECT_LE(e.crack_distance, 1.35 * x_peak) << n << " layers";
+  }
+}
+
+// The same beam met by its loader at a speed instead of quasi-statically: the edge breaks at
+// the load, not at pi / (4 beta). The loader, fixed spheres on a contact of stiffness K, stops
+// the edge's particles within a fraction of their period, with a force of order v sqrt(K m) per
+// particle, far above the 17 kN the whole edge carries when loaded slowly; the sheet's bending
+// has no time to spread it (its heave period is 1.1 s). Measured (one layer): at 0.3 m/s the
+// first bond breaks 1.5 m (2.5 spacings) from the load, at 1 m/s 0.9 m, against 7.5 m
+// quasi-statically. The bound, within 3 spacings, is half of pi / (4 beta) = 8 m down to the
+// first columns: the failure is local. A bow's vertical speed into the ice's edge at 5 knots
+// and a 30 deg stem is 1.3 m/s.
+TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMomentPeaks) {
+  const Params p = light_cubic(1);
+  const double spacing = p.ice.particle_diameter;
+  for (double v : {0.3, 1.0}) {
+    const LabResult e = run(p, LabTest::kFloatingEdge, 0, v);
+    std::printf(
+        "[lab] floating edge met at %.2g m/s: first bond broken %.3g m from the load, peak %.4g "
+        "N\n",
+        v, e.first_break_distance, e.peak_force);
+    EXPECT_LE(e.first_break_distance, 3 * spacing) << v << " m/s";
+  }
+}
+
+}  // namespace icedem::test
