@@ -4,6 +4,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "run_helpers.h"
 
 namespace icedem::test {
@@ -26,6 +28,26 @@ TEST(RunResume, StoppedAndResumedRunIsBitIdenticalToAnUninterruptedOne) {
   EXPECT_EQ(slurp(d / "whole" / "breaks.csv"), slurp(d / "split" / "breaks.csv"));
   EXPECT_EQ(slurp(d / "whole" / "energy.csv"), slurp(d / "split" / "energy.csv"));
   EXPECT_NE(slurp(d / "split" / "summary.json").find("\"complete\": true"), std::string::npos);
+  fs::remove_all(d);
+}
+
+// The same with the ice crushing at the hull (wall.crushing_strength): the spheres' crushed
+// depths and the crushing work are state, saved and restored with the rest.
+TEST(RunResume, StoppedAndResumedRunWithCrushingIceIsBitIdentical) {
+  const auto d = temp_dir("resume-crush");
+  const std::string crush = " --set wall.crushing_strength=2e6";
+  ASSERT_EQ(icedem("run " + kScene + crush + " --threads 1 --out " + (d / "whole").string()), 0);
+  ASSERT_EQ(
+      icedem("run " + kScene + crush + " --threads 1 --until 0.4 --out " + (d / "split").string()),
+      1);
+  ASSERT_EQ(icedem("run --threads 1 --resume " + (d / "split").string()), 0);
+  EXPECT_EQ(slurp(d / "whole" / "forces.csv"), slurp(d / "split" / "forces.csv"));
+  EXPECT_EQ(slurp(d / "whole" / "energy.csv"), slurp(d / "split" / "energy.csv"));
+  const auto whole = nlohmann::json::parse(slurp(d / "whole" / "summary.json"));
+  const auto split = nlohmann::json::parse(slurp(d / "split" / "summary.json"));
+  ASSERT_TRUE(whole["hull_crushing_work_j"].is_number());
+  EXPECT_GT(whole["hull_crushing_work_j"].get<double>(), 0.0) << "the hull crushed no ice";
+  EXPECT_EQ(whole["hull_crushing_work_j"], split["hull_crushing_work_j"]);
   fs::remove_all(d);
 }
 

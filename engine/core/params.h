@@ -52,6 +52,10 @@ struct WallParams {
   double kn = 3.8e7;         // N/m, normal stiffness of sphere-hull contact
   double friction = 0.1;     // mu_wp (Table 2)
   double restitution = 0.3;  // e_wp (Table 2)
+  // Crushing of the ice at the hull (hull_contact.h): the contact's normal force is at most
+  // this pressure times the area of the sphere cut by the hull's surface, and the overlap past
+  // it crushes the sphere. 0 = the elastic contact of eq. [3] alone.
+  double crushing_strength = 0;  // Pa
 };
 
 struct WaterParams {

@@ -18,6 +18,7 @@ void Particles::resize(int n) {
   broken.assign(n, 0);
   damage.assign(n, 0);
   stress.assign(n, 0);
+  crushed.clear();  // sized by the simulation when the hull crushes ice
 }
 
 void Bonds::resize(int nb) {

@@ -58,6 +58,9 @@ struct Particles {
   std::vector<int32_t> broken;    // bonds of this particle that have broken       n
   std::vector<float> damage;      // largest damage among its bonds (0..1)         n
   std::vector<float> stress;      // largest bond stress ratio sigma/sigma_c       n
+  // Depth crushed off the sphere by the hull (m; model/hull_contact.h). Sized n only when
+  // wall.crushing_strength > 0, otherwise empty.                                 n or 0
+  std::vector<double> crushed;
 
   int size() const { return static_cast<int>(pos.size()); }
   void resize(int n);
@@ -66,7 +69,7 @@ struct Particles {
   void for_each_array(F&& f) {
     f(pos), f(vel), f(omega), f(force), f(torque), f(radius), f(mass), f(inertia), f(volume);
     f(cell_height), f(anchor);
-    f(flags), f(broken), f(damage), f(stress);
+    f(flags), f(broken), f(damage), f(stress), f(crushed);
   }
 };
 // clang-format on

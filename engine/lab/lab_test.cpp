@@ -513,7 +513,8 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   std::vector<double> shape_beta;  // floating edge: beta from the deflection's shape, per sample
   // Broken through: the load falls below half its peak. A floating beam's broken piece still
   // floats under the loader and carries about 3/4 of the peak (measured: 59 kN falling to 41
-  // to 48 kN on one cubic layer), so there the fall is to 0.85 of the peak.
+  // to 48 kN on one cubic layer), so there the fall is to 0.85 of the peak, and counts only once
+  // a bond has broken: a beam met at a speed rings on the water, and its load swings by more.
   const double fall = edge ? 0.85 : 0.5;
   const double sample_every = t_fail / 100;
   double next_sample = sample_every, t_peak = 0, disp = 0, f_sum = 0;
@@ -550,7 +551,8 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
       res.force.push_back(mean_f);
       if (!failed) {
         if (mean_f > res.peak_force) res.peak_force = mean_f, t_peak = sim.time();
-        if (res.peak_force > 0 && mean_f < fall * res.peak_force)
+        if (res.peak_force > 0 && mean_f < fall * res.peak_force &&
+            (!edge || sim.bonds_broken() > 0))
           failed = true, t_failed = sim.time();
       }
     }

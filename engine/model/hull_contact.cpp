@@ -259,8 +259,11 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
   const int n = only.size(P.size());
   const double zeta = damping_ratio(wp.restitution);
   const Mat3& R = pose.rot;
-  double work = 0, dissipated = 0, elastic = 0, particle_work = 0;
-#pragma omp parallel for schedule(static) reduction(+ : work, dissipated, elastic, particle_work)
+  double work = 0, dissipated = 0, elastic = 0, particle_work = 0, crushing = 0;
+  const double sigma_c = wp.crushing_strength;
+  double* crushed = sigma_c > 0 && P.crushed.size() == P.pos.size() ? P.crushed.data() : nullptr;
+#pragma omp parallel for schedule(static) \
+    reduction(+ : work, dissipated, elastic, particle_work, crushing)
   for (int k = 0; k < n; ++k) {
     const int i = only[k];  // a sphere not listed (asleep) was emptied outside the hull's zone
     s.count[i] = 0;
@@ -311,7 +314,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     const double dist = std::sqrt(best.dist2);
     const double sign = dot(q - best.point, pn) >= 0 ? 1.0 : -1.0;
     const Vec3 nrm = dist > 1e-12 * r ? (q - best.point) * (sign / dist) : pn / norm(pn);
-    const double overlap = r - sign * dist;
+    double overlap = r - sign * dist;
     // World frame: contact normal and the hull's velocity at the point.
     const Vec3 nw = R * nrm;
     const Vec3 pw_rel = R * best.point;
@@ -320,8 +323,36 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     const double vn = dot(v_rel, nw);
     const Vec3 vt = v_rel - nw * vn;
     const double cn = 2 * zeta * std::sqrt(P.mass[i] * wp.kn);  // eq. [5], wall of infinite mass
-    double fn = wp.kn * overlap - cn * vn;                      // eq. [3]
-    if (clamp_normal && fn < 0) fn = 0;
+    double fn = 0;
+    double normal_loss = cn * vn * vn;  // W, the normal damper's
+    if (crushed) {
+      // Crushing: the spring acts on the elastic part of the overlap, capped at sigma_c A.
+      const double total = overlap, gone = crushed[i];
+      overlap = total - gone;
+      if (overlap <= 0) continue;  // the sphere sits in its own crushed face: no contact
+      auto area = [r](double d) { return d < r ? kPi * (2 * r * d - d * d) : kPi * r * r; };
+      const double cap = sigma_c * area(total);
+      fn = wp.kn * overlap - cn * vn;  // eq. [3] on the elastic part
+      if (clamp_normal && fn < 0) fn = 0;
+      if (wp.kn * overlap > cap) {  // the ice crushes: the elastic part is what the cap holds
+        // The work of crushing, sigma_c A d(delta_c), by the midpoint rule over the step: while
+        // the ice crushes, the elastic part stays near cap / K, so the overlap moved with
+        // delta_c, and A is taken half the crushed increment back.
+        const double now_gone = total - cap / wp.kn, grown = now_gone - gone;
+        const double w_crush = sigma_c * area(total - 0.5 * grown) * grown;
+        crushing += w_crush;
+        dissipated += w_crush;
+        crushed[i] = now_gone;
+        overlap = cap / wp.kn;
+        fn = cap;
+      } else if (fn > cap) {
+        fn = cap;  // the damper does not push past the crushing pressure either
+      }
+      normal_loss = -(fn - wp.kn * overlap) * vn;  // what the normal force adds to the spring's
+    } else {
+      fn = wp.kn * overlap - cn * vn;  // eq. [3]
+      if (clamp_normal && fn < 0) fn = 0;
+    }
     // Coulomb friction, regularised by the tangential damper C_s = 0.5 C_n at low slip.
     const double vtl = norm(vt);
     const double ftm = vtl > 0 ? std::min(wp.friction * std::abs(fn), 0.5 * cn * vtl) : 0.0;
@@ -329,7 +360,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     const Vec3 f = nw * fn + ft;  // on the particle
     work += dot(f, v_hull) * dt;
     particle_work += (dot(f, v_rel) + dot(f, v_hull)) * dt;  // F . v + T . w of the sphere
-    dissipated += (cn * vn * vn + ftm * vtl) * dt;
+    dissipated += (normal_loss + ftm * vtl) * dt;
     elastic += 0.5 * wp.kn * overlap * overlap;
     s.count[i] = 1;
     s.tri[i] = best_t;
@@ -339,7 +370,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     P.torque[i] += cross(nw * -r, ft);
     s.force[i] = -f;
   }
-  return {work, dissipated, elastic, particle_work};
+  return {work, dissipated, elastic, particle_work, crushing};
 }
 
 }  // namespace icedem

@@ -12,6 +12,19 @@
 // generated hull is, this is the exact sphere-solid contact. In a concave crease a sphere
 // touching both faces feels the nearer one only, so it sinks a little further into the crease
 // than two contacts would let it.
+//
+// Crushing (wall.crushing_strength = sigma_c > 0). Ice pressed against a structure crushes at
+// the contact: the pressure there cannot pass its crushing strength. A sphere's contact with
+// the hull then carries at most sigma_c A(delta), A the area of the sphere cut by the hull's
+// surface at overlap delta, pi (2 r delta - delta^2) (pi r^2 past the centre). Past it the
+// overlap crushes the sphere: its crushed depth delta_c grows so that K_wall (delta - delta_c)
+// is that force, and the work sigma_c A d(delta_c) is dissipated. The spring of eq. [3] acts on
+// the elastic part delta - delta_c only, so a crushed sphere unloads elastically and touches
+// again where its crushed face is (the crushed ice is gone: delta_c never shrinks). Why: a
+// sphere the hull meets at speed v is stopped by the stiff spring within a fraction of its
+// period, with a force v sqrt(K_wall m) that breaks its bonds before the sheet can bend (the
+// floating-edge test, README); a crushing edge instead loads the sheet with a force that grows
+// with the crushed area, as real ice does at a bow (pressure-area, issue 14 item 8).
 #pragma once
 #include <vector>
 
@@ -78,6 +91,7 @@ struct HullStepResult {
   double dissipated = 0;     // J lost to wall damping and friction
   double elastic = 0;        // J stored in wall springs
   double particle_work = 0;  // J this step: work of the contact forces on the spheres
+  double crushing = 0;       // J crushed off the spheres this step (part of `dissipated`)
 };
 
 // Adds hull contact forces to P.force / P.torque and records each particle's load on the

@@ -486,6 +486,10 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["bonds"] = sim.bonds_total();
   j["removed_at_start"] = sim.removed_at_start();
   j["bonds_broken"] = sim.bonds_broken();
+  // Crushing at the hull (wall.crushing_strength): the work it took, J; null without it.
+  j["hull_crushing_work_j"] = sim.params().wall.crushing_strength > 0
+                                  ? nlohmann::json(sim.crushing_work())
+                                  : nlohmann::json();
   j["boundary_released"] = sim.boundary_released();
   j["layers"] = sim.layers();
   j["particle_diameter"] = sim.particle_diameter();

@@ -126,6 +126,10 @@ const std::vector<Key>& keys() {
           "wall-particle friction mu_wp (Table 2)"),
       NUM("wall.restitution", wall.restitution, "-", unit_open_closed(),
           "wall-particle restitution e_wp (Table 2)"),
+      NUM("wall.crushing_strength", wall.crushing_strength, "Pa", non_negative(),
+          "crushing of the ice at the hull: the contact's normal force is at most this times "
+          "the area of the sphere cut by the hull's surface, and the overlap past it crushes "
+          "the sphere; 0 = elastic contact (eq. [3]) alone"),
       BOOL("water.enabled", water.enabled, "buoyancy and drag of the water"),
       NUM("water.density", water.density, "kg/m^3", positive(), "sea water density"),
       NUM("water.level", water.level, "m", any(), "z of the free surface"),

@@ -50,6 +50,7 @@ double bytes_per_particle(const Params& p) {
   // HullContactScratch: force, yaw, count, tri and fn of its one contact; the step's list of
   // contacts for the pressure-area patches (tri i32, fn double).
   if (p.ship.enabled) b += kV + kD + kU8 + kI + kF + kI + kD;
+  if (p.ship.enabled && p.wall.crushing_strength > 0) b += kD;  // Particles::crushed
   if (sleep_applies(p))  // SleepState: asleep, resting, wake (u8), quiet (u16), bond_start,
     b += 3 * kU8 + 2.0 + 3 * kI + kD;  // awake_list, force_list (i32); the buoyancy potential
   return b;

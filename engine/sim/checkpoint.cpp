@@ -83,6 +83,7 @@ void Simulation::save(ByteWriter& w) const {
   const Particles& P = m.P;
   w.vec(P.pos), w.vec(P.vel), w.vec(P.omega), w.vec(P.force), w.vec(P.torque), w.vec(P.radius);
   w.vec(P.mass), w.vec(P.inertia), w.vec(P.anchor), w.vec(P.flags), w.vec(P.broken);
+  w.vec(P.crushed);
   const Bonds& B = m.B;
   w.vec(B.i), w.vec(B.j), w.vec(B.state);
   w.vec(B.fs), w.vec(B.mn), w.vec(B.ms), w.vec(B.kappa), w.vec(B.energy0), w.vec(B.damage),
@@ -97,6 +98,7 @@ void Simulation::save(ByteWriter& w) const {
   w.pod(m.tri_steps), w.pod(m.load);
   w.vec(m.patch_load.peaks());
   w.vec(m.breaks);
+  w.pod(m.crushing_work);
   w.pod(m.broken), w.pod(m.hull_work), w.pod(m.dissipated), w.pod(m.contact_elastic),
       w.pod(m.wall_elastic);
   w.pod(m.boundary_elastic), w.pod(m.released);
@@ -118,12 +120,15 @@ void Simulation::load(ByteReader& r) {
   Particles& P = m.P;
   r.vec(P.pos), r.vec(P.vel), r.vec(P.omega), r.vec(P.force), r.vec(P.torque), r.vec(P.radius);
   r.vec(P.mass), r.vec(P.inertia), r.vec(P.anchor), r.vec(P.flags), r.vec(P.broken);
+  r.vec(P.crushed);
   Bonds& B = m.B;
   r.vec(B.i), r.vec(B.j), r.vec(B.state);
   r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage),
       r.vec(B.ratio);
   r.vec(B.break_time), r.vec(B.break_mode);
-  if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
+  if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n ||
+      (!P.crushed.empty() && static_cast<int>(P.crushed.size()) != n) ||
+      (P.crushed.empty() != !(m.p.wall.crushing_strength > 0 && m.use_hull)))
     throw CheckpointError(
         "the checkpoint was written for a different scene (particle or bond counts differ)");
   PairList& L = m.pairs;
@@ -138,6 +143,7 @@ void Simulation::load(ByteReader& r) {
   r.vec(m.patch_load.peaks());
   r.vec(m.breaks);
   m.breaks.reserve(m.B.size());
+  m.crushing_work = r.pod<double>();
   m.broken = r.pod<int>();
   m.hull_work = r.pod<double>();
   m.dissipated = r.pod<double>();

@@ -23,7 +23,8 @@ struct CheckpointError : std::runtime_error {
 // 10: sleeping ice: each sphere's sleep state and quiet checks, the awake fraction's sums.
 // 11: sleeping ice: which sleepers rest (the rest are the fringe), and whether it is due.
 // 12: the hull's pressure-area peaks (analysis/pressure_area.h).
-constexpr uint32_t kCheckpointVersion = 12;
+// 13: the spheres' crushed depths (wall.crushing_strength; empty without it), the crushing work.
+constexpr uint32_t kCheckpointVersion = 13;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

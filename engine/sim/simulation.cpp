@@ -135,6 +135,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     m.hs.count.assign(n, 0);
     m.hs.tri.assign(n, 0);
     m.hs.fn.assign(n, 0);
+    if (m.p.wall.crushing_strength > 0) m.P.crushed.assign(n, 0.0);  // the crushed depths
     m.tri_force.assign(nt, 0);
     m.tri_region = hull_regions(*hull_mesh, m.p.ship.draft);
     m.ice_labels.reserve(n);
@@ -339,6 +340,7 @@ void Simulation::Impl::compute_forces() {
     const HullStepResult r =
         hull_contact_forces(P, hull, sp, p.wall, p.contact.clamp_normal, dt, hs, mv);
     hull_work += r.work;
+    crushing_work += r.crushing;
     hull_step_work = r.work;
     book(LedgerPart::kHull, r.elastic, r.dissipated, r.particle_work);
     wall_elastic = r.elastic;
@@ -471,6 +473,9 @@ int Simulation::bonds_total() const {
 }
 int Simulation::bonds_broken() const {
   return impl_->broken;
+}
+double Simulation::crushing_work() const {
+  return impl_->crushing_work;
 }
 int Simulation::boundary_released() const {
   return impl_->released;

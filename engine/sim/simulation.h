@@ -80,6 +80,9 @@ class Simulation {
   int removed_at_start() const;  // spheres removed because the hull started inside them
   int bonds_broken() const;
   int bonds_softening() const;
+  // J spent crushing ice at the hull since the start (wall.crushing_strength; part of the
+  // dissipated energy; 0 without crushing).
+  double crushing_work() const;
   int boundary_released() const;  // boundary particles released where the hull reached them
   const std::vector<BreakEvent>& breaks() const;
   Energy energy() const;  // computed on demand (O(n))
