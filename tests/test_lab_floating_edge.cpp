@@ -41,9 +41,18 @@ double width_of(int layers) {
   return layers == 1 ? 0 : 1.2;
 }
 
-LabResult run(const Params& p, LabTest t, double width, double speed = 0) {
+// Failure after 10 heave periods on one layer, 5 on two: half the suite's longest test. The
+// two-layer beam's figures hardly depend on the rate (measured at 4 and 10 periods: stiffness
+// +3.5 % and +2.7 %, failure load -2.3 % and +0.4 %, the crack at 7.95 m both), the one-layer
+// beam's stiffness more (+11 % at 4 periods, +4.8 % at 10).
+int periods_of(int layers) {
+  return layers == 1 ? 10 : 5;
+}
+
+LabResult run(const Params& p, LabTest t, double width, double speed = 0, double periods = 10) {
   LabOptions o;
   o.test = t;
+  o.periods = periods;
   o.width = width;
   o.speed = speed;
   return run_lab_test(p, o);
@@ -66,7 +75,7 @@ double hetenyi_beta(const Params& p, double E) {
 //   resolution and whose cause I have not found; the bound holds it.
 // - beta from the deflection's shape near the load is Hetenyi's within 6 %: the straight line
 //   fitted over beta x <= 0.4 to exp(-u) cos(u) = 1 - u + u^3 / 3 reads beta 4 % low by itself.
-// - the failure load is sigma_f b h^2 beta / 1.934 within 8 % (measured -5.2 % and +0.4 %:
+// - the failure load is sigma_f b h^2 beta / 1.934 within 8 % (measured -5.2 % and -1.9 %:
 //   the moment's peak is flat, and the section that breaks carries it over a spacing);
 // - the crack opens where the moment peaks: within 0.7 to 1.35 times pi / (4 beta), the range
 //   over which exp(-u) sin(u) stays within 5 % of its peak 0.3224, measured 0.99 of it on both.
@@ -75,7 +84,7 @@ TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicL
     if (short_runs() && n > 1) break;
     const Params p = light_cubic(n);
     const LabResult bend = run(p, LabTest::kThreePointBending, width_of(n));
-    const LabResult e = run(p, LabTest::kFloatingEdge, width_of(n));
+    const LabResult e = run(p, LabTest::kFloatingEdge, width_of(n), 0, periods_of(n));
     const double beta = hetenyi_beta(p, bend.modulus), h = p.ice.thickness;
     const double k = p.water.density * p.run.gravity * e.width / (2 * beta);
     const double pf = bend.strength * e.width * h * h * beta / 1.934;
