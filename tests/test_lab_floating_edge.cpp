@@ -77,8 +77,8 @@ double hetenyi_beta(const Params& p, double E) {
 //   fitted over beta x <= 0.4 to exp(-u) cos(u) = 1 - u + u^3 / 3 reads beta 4 % low by itself.
 // - the failure load is sigma_f b h^2 beta / 1.934 within 8 % (measured -5.2 % and -1.9 %:
 //   the moment's peak is flat, and the section that breaks carries it over a spacing);
-// - the crack opens where the moment peaks: within 0.7 to 1.35 times pi / (4 beta), the range
-//   over which exp(-u) sin(u) stays within 5 % of its peak 0.3224, measured 0.99 of it on both.
+// - the crack opens where the moment peaks: within 0.73 to 1.31 times pi / (4 beta), the range
+//   over which exp(-u) sin(u) stays within 5 % of its peak 0.3224; measured 0.99 of it on both.
 TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicLayers) {
   for (int n : {1, 2}) {
     if (short_runs() && n > 1) break;
@@ -99,8 +99,8 @@ TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicL
     EXPECT_NEAR(e.edge_stiffness, k, 0.07 * k) << n << " layers";
     EXPECT_NEAR(e.beta_shape, beta, 0.06 * beta) << n << " layers";
     EXPECT_NEAR(e.peak_force, pf, 0.08 * pf) << n << " layers";
-    EXPECT_GE(e.crack_distance, 0.7 * x_peak) << n << " layers";
-    EXPECT_LE(e.crack_distance, 1.35 * x_peak) << n << " layers";
+    EXPECT_GE(e.crack_distance, 0.73 * x_peak) << n << " layers";
+    EXPECT_LE(e.crack_distance, 1.31 * x_peak) << n << " layers";
   }
 }
 
@@ -110,9 +110,9 @@ TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicL
 // particle, far above the 17 kN the whole edge carries when loaded slowly; the sheet's bending
 // has no time to spread it (its heave period is 1.1 s). Measured (one layer): at 0.3 m/s the
 // first bond breaks 1.5 m (2.5 spacings) from the load, at 1 m/s 0.9 m, against 7.5 m
-// quasi-statically. The bound, within 3 spacings, is half of pi / (4 beta) = 8 m down to the
-// first columns: the failure is local. A bow's vertical speed into the ice's edge at 5 knots
-// and a 30 deg stem is 1.3 m/s.
+// quasi-statically. The bound, within 3 spacings (1.8 m), is under a quarter of pi / (4 beta) =
+// 7.6 m: the failure is local. A bow at 5 knots with a 30 deg stem drives the ice's edge down
+// at v tan 30 deg = 1.5 m/s.
 TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMomentPeaks) {
   const Params p = light_cubic(1);
   const double spacing = p.ice.particle_diameter;

@@ -4,9 +4,10 @@
 // spring of eq. [3] acts on the rest.
 //
 // The hull is a flat square face, the top of the box [-5, 5]^2 x [-1, 0] (m); a sphere of
-// r = 0.4 m and ice density, the paper scene's size, presses into it from above. sigma_c =
-// 2 MPa and K_wall = 1.6e9 N/m (E d, the calibrated scenes' value), so K delta passes
-// sigma_c A(delta) at once: from the first micrometre the contact is crushing.
+// r = 0.4 m and ice density (the 5-knot scenes' spheres at h = 0.8 m) presses into it from
+// above. sigma_c = 2 MPa and K_wall = 1.6e9 N/m (E d for those spheres, as the calibrated
+// scenes derive it), so K delta passes sigma_c A(delta) at once: from the first micrometre the
+// contact is crushing.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -85,8 +86,8 @@ double crush_area(double delta) {
 
 // Pressed in quasi-statically to 5 cm, the force is sigma_c A(delta) at every overlap (to
 // rounding), and the crushed depth is
-// delta - sigma_c A / K. Drawn back, it unloads along K from the crushed depth, and is gone
-// before the overlap reaches the crushed depth; pressed in again, it carries K (delta -
+// delta - sigma_c A / K. Drawn back, it unloads along K from the crushed depth, and the contact
+// ends where the overlap is the crushed depth; pressed in again, it carries K (delta -
 // delta_c) up to the cap and crushes no further until it passes its old overlap. The work of
 // crushing over the press is the integral of sigma_c A d(delta_c), the area under the cap
 // curve less the elastic energy held at the end: the contact sums it by the midpoint rule, so
@@ -178,6 +179,18 @@ TEST(PhysicsHullCrushing, AnImpactStopsAtTheClosedFormCrushedDepthAtTwoTimeSteps
     EXPECT_LT(peak, 0.2 * v * std::sqrt(kK * m));
     EXPECT_NEAR(taken, lost, 1e-3 * lost) << "dt " << dt;
   }
+}
+
+// A sphere is crushed at most to its centre: pressed 5 cm past it, its crushed depth is r and
+// the rest of the overlap is elastic, K (delta - r), so no sphere is crushed through into the
+// hull (where the contact search, which looks within r of the surface, would lose it).
+TEST(PhysicsHullCrushing, ASphereIsCrushedAtMostToItsCentreAndPastItTheContactIsElastic) {
+  Press p;
+  double fn = 0;
+  for (int k = 1; k <= 450; ++k) p.at(1e-3 * k, &fn);  // to 0.45 m, r = 0.4 m
+  EXPECT_EQ(p.P.crushed[0], kR);
+  EXPECT_NEAR(fn, kK * (0.45 - kR), 1e-9 * kK * (0.45 - kR));
+  EXPECT_EQ(p.s.count[0], 1);
 }
 
 // Without crushing_strength the contact is eq. [3] alone: the same press gives K delta, and

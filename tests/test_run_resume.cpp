@@ -43,6 +43,7 @@ TEST(RunResume, StoppedAndResumedRunWithCrushingIceIsBitIdentical) {
   ASSERT_EQ(icedem("run --threads 1 --resume " + (d / "split").string()), 0);
   EXPECT_EQ(slurp(d / "whole" / "forces.csv"), slurp(d / "split" / "forces.csv"));
   EXPECT_EQ(slurp(d / "whole" / "energy.csv"), slurp(d / "split" / "energy.csv"));
+  EXPECT_EQ(slurp(d / "whole" / "breaks.csv"), slurp(d / "split" / "breaks.csv"));
   const auto whole = nlohmann::json::parse(slurp(d / "whole" / "summary.json"));
   const auto split = nlohmann::json::parse(slurp(d / "split" / "summary.json"));
   ASSERT_TRUE(whole["hull_crushing_work_j"].is_number());

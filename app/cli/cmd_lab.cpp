@@ -42,7 +42,11 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
     e["beta_from_shape_per_m"] = num(r.beta_shape);
     e["crack_distance_m"] = num(r.crack_distance);
     e["first_break_distance_m"] = num(r.first_break_distance);
+    // The loader's nominal width: its spheres, of diameter h, reach about a particle beyond it.
     e["loader_width_m"] = o.loader_width > 0 ? std::min(o.loader_width, b) : b;
+    // lab.json's youngs_modulus is E = 3 rho_w g / (beta^4 h^3), beta from the edge's
+    // stiffness: E goes as the stiffness to the fourth power, so it magnifies its error 4-fold.
+    e["youngs_modulus_from"] = "edge stiffness (E goes as its fourth power)";
     // The closed forms on the material the scene gives (ice.youngs_modulus,
     // ice.flexural_strength), where it gives it.
     if (p.ice.youngs_modulus > 0) {
@@ -148,16 +152,23 @@ int cmd_lab(int argc, char** argv) {
     o.seed_offset = args.integer("seed-offset");
     if (args.has("speed")) {
       o.speed = args.number("speed");
-      if (!(o.speed > 0)) throw app::ArgError("icedem lab: --speed must be > 0 (m/s)");
+      if (!(o.speed > 0) || !std::isfinite(o.speed))
+        throw app::ArgError("icedem lab: --speed must be a finite number > 0 (m/s)");
     }
     if (args.has("loader-width")) {
       if (o.test != LabTest::kFloatingEdge)
         throw app::ArgError("icedem lab: --loader-width is for --test floating-edge only");
       o.loader_width = args.number("loader-width");
-      if (!(o.loader_width > 0)) throw app::ArgError("icedem lab: --loader-width must be > 0 (m)");
+      if (!(o.loader_width > 0) || !std::isfinite(o.loader_width))
+        throw app::ArgError("icedem lab: --loader-width must be a finite number > 0 (m)");
     }
     out = args.has("out") ? args.get("out") : std::string("out/lab-") + lab_test_name(o.test);
     p = app::material_params(args.get("SCENE"), args.all("set"), &mat);
+    if (o.test == LabTest::kFloatingEdge && !(p.water.enabled && p.run.gravity > 0 &&
+                                              p.ice.density > 0 && p.ice.density < p.water.density))
+      throw app::ArgError("icedem lab: " + args.get("SCENE") +
+                          ": the floating-edge test floats its beam: it needs water.enabled = "
+                          "true, run.gravity > 0 and 0 < ice.density < water.density");
   } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return app::kExitBadInput;
@@ -215,7 +226,8 @@ int cmd_lab(int argc, char** argv) {
       r.particles, r.bonds_broken, r.bonds, r.wall_seconds, out.c_str());
   if (o.test == LabTest::kFloatingEdge)
     std::printf(
-        "floating edge: stiffness %.4g N/m, beta %.4g 1/m (shape %.4g); crack at %.3g m from the "
+        "floating edge: stiffness %.4g N/m (the modulus above is from it, as its 4th power), beta "
+        "%.4g 1/m (shape %.4g); crack at %.3g m from the "
         "load (first break %.3g m), Hetenyi's pi/(4 beta) %.3g m\n",
         r.edge_stiffness, r.beta, r.beta_shape, r.crack_distance, r.first_break_distance, r.lever);
   return app::kExitOk;

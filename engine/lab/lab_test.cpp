@@ -108,6 +108,11 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   const double h = scene.ice.thickness;
   // The packing the scene makes, over a plate that holds the specimen at its angle.
   const bool floating = o.test == LabTest::kCantilever || o.test == LabTest::kFloatingEdge;
+  if (o.loader_width > 0 && o.test != LabTest::kFloatingEdge)
+    throw std::invalid_argument("a loader width is for the floating-edge test only");
+  if (!(std::isfinite(o.speed) && o.speed >= 0) ||
+      !(std::isfinite(o.loader_width) && o.loader_width >= 0))
+    throw std::invalid_argument("the loader's speed and width must be finite and >= 0");
   const double rho = scene.ice.density, rho_w = scene.water.density, grav = scene.run.gravity;
   if (o.test == LabTest::kFloatingEdge &&
       !(scene.water.enabled && grav > 0 && rho > 0 && rho < rho_w))
@@ -413,7 +418,7 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   // The floating edge: the deflection w(x) = w(0) exp(-u) cos(u), u = beta (x - x_load), is
   // 1 - u + u^3 / 3 - ...: a line to second order. So a line fitted over the free particles with
   // 0 < u <= 0.4 gives the edge's deflection w(0) as its intercept (the cubic term shifts it by
-  // under 0.3 %) and beta as minus its slope over the intercept.
+  // under 0.5 %) and beta as minus its slope over the intercept (about 4 % low).
   const double edge_reach = 0.4 / beta_est;
   const bool edge = o.test == LabTest::kFloatingEdge;
   std::vector<int> fit;
@@ -630,7 +635,7 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     double first_t = INFINITY;
     for (int e = 0; e < Bd.size(); ++e) {
       const double tb = Bd.break_time[e];
-      if (tb < 0 || tb > t_failed) continue;
+      if (tb < 0 || tb > (failed ? t_failed : sim.time())) continue;
       const double xm = 0.5 * (x0[Bd.i[e]].x + x0[Bd.j[e]].x) - g.load_x;
       xs.push_back(xm);
       if (tb < first_t) first_t = tb, res.first_break_distance = xm;

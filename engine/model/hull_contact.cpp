@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include "model/contact_model.h"
 
@@ -261,7 +262,11 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
   const Mat3& R = pose.rot;
   double work = 0, dissipated = 0, elastic = 0, particle_work = 0, crushing = 0;
   const double sigma_c = wp.crushing_strength;
-  double* crushed = sigma_c > 0 && P.crushed.size() == P.pos.size() ? P.crushed.data() : nullptr;
+  if (sigma_c > 0 && P.crushed.size() != P.pos.size())
+    throw std::logic_error(
+        "hull_contact_forces: wall.crushing_strength > 0 needs Particles::crushed"
+        " sized to the particles");
+  double* crushed = sigma_c > 0 ? P.crushed.data() : nullptr;
 #pragma omp parallel for schedule(static) \
     reduction(+ : work, dissipated, elastic, particle_work, crushing)
   for (int k = 0; k < n; ++k) {
@@ -334,18 +339,22 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
       const double cap = sigma_c * area(total);
       fn = wp.kn * overlap - cn * vn;  // eq. [3] on the elastic part
       if (clamp_normal && fn < 0) fn = 0;
-      if (wp.kn * overlap > cap) {  // the ice crushes: the elastic part is what the cap holds
+      // A sphere crushes at most to its centre (delta_c <= r): past it, the rest of the overlap
+      // is elastic, eq. [3] uncapped, so no sphere is crushed through into the hull, where the
+      // contact search, which looks within r of the surface, would lose it.
+      const bool crushable = gone < r;
+      if (crushable && wp.kn * overlap > cap) {  // the ice crushes: the spring holds the cap
         // The work of crushing, sigma_c A d(delta_c), by the midpoint rule over the step: while
         // the ice crushes, the elastic part stays near cap / K, so the overlap moved with
         // delta_c, and A is taken half the crushed increment back.
-        const double now_gone = total - cap / wp.kn, grown = now_gone - gone;
+        const double now_gone = std::min(total - cap / wp.kn, r), grown = now_gone - gone;
         const double w_crush = sigma_c * area(total - 0.5 * grown) * grown;
         crushing += w_crush;
         dissipated += w_crush;
         crushed[i] = now_gone;
-        overlap = cap / wp.kn;
-        fn = cap;
-      } else if (fn > cap) {
+        overlap = total - now_gone;
+        fn = now_gone < r ? cap : std::max(wp.kn * overlap - cn * vn, 0.0);
+      } else if (crushable && fn > cap) {
         fn = cap;  // the damper does not push past the crushing pressure either
       }
       normal_loss = -(fn - wp.kn * overlap) * vn;  // what the normal force adds to the spring's

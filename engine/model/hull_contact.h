@@ -20,7 +20,11 @@
 // overlap crushes the sphere: its crushed depth delta_c grows so that K_wall (delta - delta_c)
 // is that force, and the work sigma_c A d(delta_c) is dissipated. The spring of eq. [3] acts on
 // the elastic part delta - delta_c only, so a crushed sphere unloads elastically and touches
-// again where its crushed face is (the crushed ice is gone: delta_c never shrinks). Why: a
+// again where its crushed face is (the crushed ice is gone: delta_c never shrinks). A sphere is
+// crushed at most to its centre (delta_c <= r); past that its contact is elastic. delta_c is
+// one depth with no direction: a sphere crushed at the stem meets every face of the hull as
+// the smaller sphere from then on (a crushed face that turns or slides along the hull is not
+// followed). Why: a
 // sphere the hull meets at speed v is stopped by the stiff spring within a fraction of its
 // period, with a force v sqrt(K_wall m) that breaks its bonds before the sheet can bend (the
 // floating-edge test, README); a crushing edge instead loads the sheet with a force that grows

@@ -487,7 +487,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["removed_at_start"] = sim.removed_at_start();
   j["bonds_broken"] = sim.bonds_broken();
   // Crushing at the hull (wall.crushing_strength): the work it took, J; null without it.
-  j["hull_crushing_work_j"] = sim.params().wall.crushing_strength > 0
+  j["hull_crushing_work_j"] = sim.params().wall.crushing_strength > 0 && sim.params().ship.enabled
                                   ? nlohmann::json(sim.crushing_work())
                                   : nlohmann::json();
   j["boundary_released"] = sim.boundary_released();

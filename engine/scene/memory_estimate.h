@@ -10,6 +10,7 @@
 // Bytes per item (64-bit build; measured with sizeof from the structs, see the .cpp):
 //   particle state (Particles)                           197 B
 //   hull scratch and pressure-area contact list (ship)   53 B
+//   crushed depth (ship, wall.crushing_strength > 0)      8 B
 //   sleeping ice (ship enabled, run.sleep)                 25 B, and 8.14 B per bond
 //   contact search per particle (PairList, CellGrid)     48 B
 //   contact pairs: kPairsPerParticle = 13 per particle x 122 B per pair

@@ -126,11 +126,14 @@ void Simulation::load(ByteReader& r) {
   r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage),
       r.vec(B.ratio);
   r.vec(B.break_time), r.vec(B.break_mode);
-  if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n ||
-      (!P.crushed.empty() && static_cast<int>(P.crushed.size()) != n) ||
-      (P.crushed.empty() != !(m.p.wall.crushing_strength > 0 && m.use_hull)))
+  if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
     throw CheckpointError(
         "the checkpoint was written for a different scene (particle or bond counts differ)");
+  if ((!P.crushed.empty() && static_cast<int>(P.crushed.size()) != n) ||
+      (P.crushed.empty() != !(m.p.wall.crushing_strength > 0 && m.use_hull)))
+    throw CheckpointError(
+        "the checkpoint was written for a different scene (with and without "
+        "wall.crushing_strength)");
   PairList& L = m.pairs;
   r.vec(L.i), r.vec(L.j), r.vec(L.shear), r.vec(L.f_on_i), r.vec(L.lever_torque), r.vec(L.start);
   r.vec(L.incidence.start), r.vec(L.incidence.item), r.vec(L.incidence.first),
