@@ -10,7 +10,7 @@
 // contact is crushing.
 #include <gtest/gtest.h>
 
-#include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -18,6 +18,7 @@
 #include "core/state.h"
 #include "geometry/ice_cover.h"
 #include "geometry/mesh.h"
+#include "mesh_helpers.h"
 #include "model/contact_model.h"
 #include "model/hull_contact.h"
 
@@ -26,26 +27,6 @@ using namespace icedem;
 namespace {
 
 constexpr double kR = 0.4, kSigma = 2e6, kK = 1.6e9, kRho = 970;
-
-TriMesh box() {
-  TriMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.vertices.push_back({k & 1 ? 5.0 : -5.0, k & 2 ? 5.0 : -5.0, k & 4 ? 0.0 : -1.0});
-  auto v = [](int x, int y, int z) { return (x > 0 ? 1 : 0) | (y > 0 ? 2 : 0) | (z > 0 ? 4 : 0); };
-  const std::array<std::array<int, 4>, 6> quads = {{
-      {v(-1, -1, 1), v(1, -1, 1), v(1, 1, 1), v(-1, 1, 1)},
-      {v(-1, -1, -1), v(-1, 1, -1), v(1, 1, -1), v(1, -1, -1)},
-      {v(1, -1, -1), v(1, 1, -1), v(1, 1, 1), v(1, -1, 1)},
-      {v(-1, -1, -1), v(-1, -1, 1), v(-1, 1, 1), v(-1, 1, -1)},
-      {v(-1, 1, -1), v(-1, 1, 1), v(1, 1, 1), v(1, 1, -1)},
-      {v(-1, -1, -1), v(1, -1, -1), v(1, -1, 1), v(-1, -1, 1)},
-  }};
-  for (const auto& q : quads) {
-    m.tris.push_back({q[0], q[1], q[2]});
-    m.tris.push_back({q[0], q[2], q[3]});
-  }
-  return m;
-}
 
 WallParams crushing_wall() {
   WallParams wp;
@@ -57,7 +38,7 @@ WallParams crushing_wall() {
 
 // One sphere above the face; its state (and crushed depth) persists between calls.
 struct Press {
-  HullGeometry H = make_hull_geometry(box(), 2.0);
+  HullGeometry H = make_hull_geometry(test::box({-5, -5, -1}, {5, 5, 0}), 2.0);
   Particles P;
   HullContactScratch s;
   WallParams wp = crushing_wall();
