@@ -49,11 +49,12 @@ LabResult test(const Params& p, LabTest t, double periods = 10) {
 // (the neighbours touch), so E = (k_b + k_c) / d = E_b pi / 4 (1 + k_c / k_b) exactly, for
 // any number of layers. The prism's strain is fitted over its middle 60 %, away from the
 // platens; 1 %: the contacts' tangential springs and the fit over a discrete strain field.
-// Under the sanitizers (short_runs()): one layer only.
+// Under the sanitizers (short_runs()): one layer and k_c / k_b = 1 only.
 TEST(Lab, CompressionModulusOfTheCubicLatticeIsItsBondsAndContactsInParallel) {
   for (int n : {1, 2}) {
     if (short_runs() && n > 1) break;
     for (double c : {0.01, 1.0}) {
+      if (short_runs() && c < 1.0) continue;  // under the sanitizers: one share, the same code
       const LabResult r = test(cubic(n, c), LabTest::kCompression);
       const double expected = kEb * kPi / 4 * (1 + c);
       std::printf(

@@ -112,11 +112,12 @@ TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicL
 // first bond breaks 1.5 m (2.5 spacings) from the load, at 1 m/s 0.9 m, against 7.5 m
 // quasi-statically. The bound, within 3 spacings (1.8 m), is under a quarter of pi / (4 beta) =
 // 7.6 m: the failure is local. A bow at 5 knots with a 30 deg stem drives the ice's edge down
-// at v tan 30 deg = 1.5 m/s.
+// at v tan 30 deg = 1.5 m/s. Under the sanitizers (short_runs()), 1 m/s only.
 TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMomentPeaks) {
   const Params p = light_cubic(1);
   const double spacing = p.ice.particle_diameter;
   for (double v : {0.3, 1.0}) {
+    if (short_runs() && v < 1.0) continue;  // under the sanitizers, one speed: the same code
     const LabResult e = run(p, LabTest::kFloatingEdge, 0, v);
     std::printf(
         "[lab] floating edge met at %.2g m/s: first bond broken %.3g m from the load, peak %.4g "
