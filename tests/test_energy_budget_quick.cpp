@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "run_helpers.h"
@@ -65,13 +66,15 @@ Budget budget(const fs::path& out) {
   return b;
 }
 
-}  // namespace
-
-TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
-  const auto d = temp_dir("energy-quick");
+// Runs the quick scene to its end (0.8 s under the sanitizers) with `extra` keys at the
+// automatic step and checks that its books close within 1 % of the energy put in, at every row.
+// Returns the run's summary and the hull's work (J).
+std::pair<nlohmann::json, double> expect_quick_scene_closes(const std::string& name,
+                                                            const std::string& extra) {
+  const auto d = temp_dir(name);
   const std::string scene = source("assets/scenes/quick.toml");
   const std::string duration = short_runs() ? "0.8" : "4";  // 4 s: the scene's own run.duration
-  ASSERT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + duration +
+  EXPECT_EQ(icedem("run " + scene + " --threads 1 --quiet --set run.duration=" + duration + extra +
                        " --out " + (d / "auto").string(),
                    (d / "auto.log").string()),
             0)
@@ -79,9 +82,9 @@ TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
   const Budget b = budget(d / "auto");
   const auto sum = nlohmann::json::parse(slurp(d / "auto" / "summary.json"));
   std::printf(
-      "[energy] quick.toml to %s s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of E_in "
-      "%.4g J (%.3g %%)\n",
-      duration.c_str(), sum["dt"].get<double>(), sum["steps"].get<long long>(),
+      "[energy] quick.toml%s to %s s: dt %.4g s, %lld steps, %d bonds broken, drift %.4g J of "
+      "E_in %.4g J (%.3g %%)\n",
+      extra.c_str(), duration.c_str(), sum["dt"].get<double>(), sum["steps"].get<long long>(),
       sum["bonds_broken"].get<int>(), b.drift, b.e_in, 100 * b.drift / b.e_in);
   EXPECT_TRUE(b.finite);
   EXPECT_GT(b.hull_work, 1000.0) << "the hull must have worked on the ice";
@@ -90,6 +93,24 @@ TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
   EXPECT_LE(b.worst, 0.01 * b.e_in) << "the balance left the bound before the end";
   EXPECT_TRUE(sum["energy_watch"]["events"].empty()) << sum["energy_watch"].dump(2);
   fs::remove_all(d);
+  return {sum, b.hull_work};
+}
+
+}  // namespace
+
+TEST(EnergyBudget, QuickSceneClosesWithinOnePercentToItsEndAtTheAutomaticStep) {
+  expect_quick_scene_closes("energy-quick", "");
+}
+
+// The same with the ice crushing at the hull (wall.crushing_strength = 2 MPa): the crushing work
+// sigma_c A d(delta_c) is booked as dissipated and the elastic part's spring as stored, so the
+// books close as well as without it. The crushing must be a real share of the hull's work
+// (measured 6.2 kJ of 73.5 kJ), or the test would not see it: at least 2 %.
+TEST(EnergyBudget, QuickSceneWithCrushingAtTheHullClosesWithinOnePercentToItsEnd) {
+  const auto [sum, hull_work] =
+      expect_quick_scene_closes("energy-quick-crush", " --set wall.crushing_strength=2e6");
+  ASSERT_TRUE(sum["hull_crushing_work_j"].is_number());
+  EXPECT_GT(sum["hull_crushing_work_j"].get<double>(), 0.02 * hull_work);
 }
 
 TEST(EnergyBudget, QuickSceneClosesAtTwoExplicitSteps) {

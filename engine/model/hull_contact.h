@@ -24,11 +24,11 @@
 // crushed at most to its centre (delta_c <= r); past that its contact is elastic. delta_c is
 // one depth with no direction: a sphere crushed at the stem meets every face of the hull as
 // the smaller sphere from then on (a crushed face that turns or slides along the hull is not
-// followed). Why: a
-// sphere the hull meets at speed v is stopped by the stiff spring within a fraction of its
-// period, with a force v sqrt(K_wall m) that breaks its bonds before the sheet can bend (the
-// floating-edge test, README); a crushing edge instead loads the sheet with a force that grows
-// with the crushed area, as real ice does at a bow (pressure-area, issue 14 item 8).
+// followed). Why: a sphere the hull meets at speed v is stopped by the stiff spring within a
+// fraction of its period, with a force v sqrt(K_wall m), set by the contact's stiffness; a
+// crushing edge's force is set by a property of the ice and grows with the crushed area, as at
+// a real bow. Measured (README, "Why no cusps" and "Local loads"): it bounds the small-area
+// pressures at the same mean resistance, but at 5 knots the edge's bonds still fail at once.
 #pragma once
 #include <vector>
 
