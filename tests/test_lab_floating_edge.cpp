@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "lab/lab_test.h"
 #include "run_helpers.h"
@@ -125,6 +126,34 @@ TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMome
         v, e.first_break_distance, e.peak_force);
     EXPECT_LE(e.first_break_distance, 3 * spacing) << v << " m/s";
   }
+}
+
+}  // namespace icedem::test
+
+namespace icedem::test {
+
+// Bad input: a floating edge without water, or a loader width for another test, is refused with
+// exit code 2, naming what it needs, before the output folder is made.
+TEST(LabFloatingEdge, WithoutWaterOrWithALoaderWidthForAnotherTestIsRefused) {
+  const auto d = temp_dir("lab-edge-refused");
+  {
+    std::ofstream(d / "dry.toml")
+        << "[ice]\nthickness = 0.6\nparticle_diameter = 0.6\n[water]\nenabled = false\n";
+  }
+  const std::filesystem::path log = d / "log";
+  EXPECT_EQ(icedem("lab " + (d / "dry.toml").string() + " --test floating-edge --out " +
+                       (d / "o").string(),
+                   log.string()),
+            2);
+  EXPECT_NE(slurp(log).find("water.enabled = true"), std::string::npos) << slurp(log);
+  EXPECT_FALSE(std::filesystem::exists(d / "o"));
+  EXPECT_EQ(icedem("lab " + (d / "dry.toml").string() +
+                       " --test cantilever --loader-width 1 --out " + (d / "o").string(),
+                   log.string()),
+            2);
+  EXPECT_NE(slurp(log).find("--loader-width is for --test floating-edge"), std::string::npos)
+      << slurp(log);
+  std::filesystem::remove_all(d);
 }
 
 }  // namespace icedem::test

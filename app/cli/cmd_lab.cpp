@@ -164,11 +164,9 @@ int cmd_lab(int argc, char** argv) {
     }
     out = args.has("out") ? args.get("out") : std::string("out/lab-") + lab_test_name(o.test);
     p = app::material_params(args.get("SCENE"), args.all("set"), &mat);
-    if (o.test == LabTest::kFloatingEdge && !(p.water.enabled && p.run.gravity > 0 &&
-                                              p.ice.density > 0 && p.ice.density < p.water.density))
-      throw app::ArgError("icedem lab: " + args.get("SCENE") +
-                          ": the floating-edge test floats its beam: it needs water.enabled = "
-                          "true, run.gravity > 0 and 0 < ice.density < water.density");
+    // Refused before the output folder is made (run_lab_test would refuse it too).
+    if (const std::string why = lab_refusal(p, o); !why.empty())
+      throw app::ArgError("icedem lab: " + args.get("SCENE") + ": " + why);
   } catch (const app::ArgError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return app::kExitBadInput;

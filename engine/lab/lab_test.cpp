@@ -94,6 +94,20 @@ const char* lab_test_name(LabTest test) {
   return "";
 }
 
+std::string lab_refusal(const Params& scene, const LabOptions& o) {
+  if (o.loader_width > 0 && o.test != LabTest::kFloatingEdge)
+    return "a loader width is for the floating-edge test only";
+  if (!(std::isfinite(o.speed) && o.speed >= 0) ||
+      !(std::isfinite(o.loader_width) && o.loader_width >= 0))
+    return "the loader's speed and width must be finite and >= 0";
+  const double rho = scene.ice.density;
+  if (o.test == LabTest::kFloatingEdge &&
+      !(scene.water.enabled && scene.run.gravity > 0 && rho > 0 && rho < scene.water.density))
+    return "the floating-edge test floats its beam: it needs water.enabled = true, run.gravity > "
+           "0 and 0 < ice.density < water.density";
+  return "";
+}
+
 LabResult run_lab_test(const Params& scene, const LabOptions& o,
                        const std::function<void(Simulation&)>& at_end) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -108,17 +122,8 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
   const double h = scene.ice.thickness;
   // The packing the scene makes, over a plate that holds the specimen at its angle.
   const bool floating = o.test == LabTest::kCantilever || o.test == LabTest::kFloatingEdge;
-  if (o.loader_width > 0 && o.test != LabTest::kFloatingEdge)
-    throw std::invalid_argument("a loader width is for the floating-edge test only");
-  if (!(std::isfinite(o.speed) && o.speed >= 0) ||
-      !(std::isfinite(o.loader_width) && o.loader_width >= 0))
-    throw std::invalid_argument("the loader's speed and width must be finite and >= 0");
+  if (const std::string why = lab_refusal(scene, o); !why.empty()) throw std::invalid_argument(why);
   const double rho = scene.ice.density, rho_w = scene.water.density, grav = scene.run.gravity;
-  if (o.test == LabTest::kFloatingEdge &&
-      !(scene.water.enabled && grav > 0 && rho > 0 && rho < rho_w))
-    throw std::invalid_argument(
-        "the floating-edge test floats its beam: it needs water.enabled = true, run.gravity > 0 "
-        "and 0 < ice.density < water.density");
   // The sheet's modulus before the test: the measured one the scene gives, else the cubic
   // lattice's E_b pi lambda^2 / 4 (used for the floating beam's length and the loading rate).
   const double lam = scene.bond.radius_ratio;

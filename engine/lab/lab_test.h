@@ -89,6 +89,11 @@ struct LabResult {
   std::vector<double> t, displacement, deflection, force;  // s, m (loader), m (specimen's own), N
 };
 
+// Why `options` cannot be run on `scene`, or "" when they can: a loader width for a test other
+// than the floating edge, a speed or width that is not finite and >= 0, a floating edge
+// without water, gravity, or ice lighter than the water.
+std::string lab_refusal(const Params& scene, const LabOptions& options);
+
 // Runs one test on the scene's packing and bond parameters. `at_end`, when given, sees the
 // simulation at the end (the picture of the failed specimen). Throws std::invalid_argument
 // naming the problem: a specimen smaller than its particles, a packing it cannot be cut from.
