@@ -271,6 +271,21 @@ int cmd_run(int argc, char** argv) {
                "(limit %.4g s), %d thread(s)\n",
                scene.c_str(), sim.particles().size(), sim.layers(), sim.particle_diameter(),
                sim.bonds_total(), sim.dt(), sim.step_limit().limit, threads);
+  if (p.window.enabled) {
+    const double margin = stage_input(sim).far_margin_m;
+    std::fprintf(stderr,
+                 "icedem run: the cover is a window moving with the ship: %.4g m of level ice "
+                 "kept ahead of the stem, spheres %.4g m behind the stern removed, strips of "
+                 "%.4g m\n",
+                 p.window.ahead, p.window.astern, p.window.strip);
+    if (p.window.ahead < margin)
+      std::fprintf(stderr,
+                   "icedem run: warning: window.ahead = %.4g m is less than the far band's reach "
+                   "(the band plus 2 l_c = %.4g m): the stem's load reaches the held front, and "
+                   "the steady stage, which runs to the end, feels it (summary.json "
+                   "window.ahead_clears_far_margin)\n",
+                   p.window.ahead, margin);
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -332,7 +347,8 @@ int cmd_run(int argc, char** argv) {
         row.stem_travel = sim.stem_travel_now();
         row.motion = sim.ship_motion();
         row.bonds_broken = sim.bonds_broken();
-        row.bonds_intact = sim.bonds_total() - row.bonds_broken;
+        row.bonds_intact = sim.bonds_intact();
+        row.spheres = sim.particles().size();
         analysis::EnergyEvent ev;
         const bool event = rec->add_row(row, sim.energy(), &ev);
         sim.begin_ledger_interval();

@@ -77,6 +77,17 @@ struct BoundaryParams {
   bool vertical = true;          // the tether also holds the band's height
 };
 
+// The moving domain (issue 14 item 1; sim/ice_window.h): the cover is a window that moves
+// with a straight ship. Level ice is added ahead of the stem in strips of the scene's own
+// packing, made periodic along x with the period ice.length, at its floating equilibrium; the
+// far band moves with the front; spheres far enough astern are removed.
+struct WindowParams {
+  bool enabled = false;  // the cover moves with the ship
+  double ahead = 60.0;   // m, level ice kept ahead of the waterline stem (front - stem)
+  double astern = 15.0;  // m, spheres further behind the waterline stern than this are removed
+  double strip = 5.0;    // m, length of cover added at once at the front
+};
+
 struct ShipParams {
   bool enabled = true;                            // a hull in the scene
   std::string hull = "../hulls/snow-dragon.obj";  // mesh path, relative to the scene file
@@ -138,6 +149,7 @@ struct Params {
   WallParams wall;
   WaterParams water;
   BoundaryParams boundary;
+  WindowParams window;
   ShipParams ship;
   RunParams run;
   std::string scene_dir = ".";  // folder of the scene file, for relative paths

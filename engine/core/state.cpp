@@ -19,6 +19,49 @@ void Particles::resize(int n) {
   damage.assign(n, 0);
   stress.assign(n, 0);
   crushed.clear();  // sized by the simulation when the hull crushes ice
+  tile.clear();     // sized by the moving window
+}
+
+void Particles::grow(int n_new) {
+  const size_t n = pos.size();
+  for_each_array([&](auto& v) {
+    if (v.size() == n) v.resize(static_cast<size_t>(n_new));
+  });
+}
+
+void Bonds::grow(int nb_new) {
+  const size_t nb = i.size();
+  for_each_array([&](auto& v) {
+    if (v.size() == nb) v.resize(static_cast<size_t>(nb_new));
+  });
+  for (size_t b = nb; b < static_cast<size_t>(nb_new); ++b) {
+    state[b] = kIntact;
+    energy0[b] = -1;
+    break_time[b] = -1;
+    break_mode[b] = kTensile;
+  }
+}
+
+void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept) {
+  // Compact in place (new_index[k] <= k, so a forward pass never overwrites what it has yet
+  // to read), then trim each array: a copy of the whole state would double the memory a
+  // large cover needs. Trimming reallocates one array at a time.
+  auto compact = [](auto& v, const std::vector<int32_t>& to, int count) {
+    if (v.size() != to.size()) return;  // an array not in use
+    for (size_t k = 0; k < to.size(); ++k)
+      if (to[k] >= 0) v[to[k]] = v[k];
+    v.resize(count);
+    v.shrink_to_fit();
+  };
+  P.for_each_array([&](auto& v) { compact(v, new_index, kept); });
+  // A bond stays if both its spheres do; its ends are renumbered.
+  const int nb0 = B.size();
+  std::vector<int32_t> bond_to(nb0, -1);
+  int nb = 0;
+  for (int b = 0; b < nb0; ++b)
+    if (new_index[B.i[b]] >= 0 && new_index[B.j[b]] >= 0) bond_to[b] = nb++;
+  for (int b = 0; b < nb0; ++b) B.i[b] = new_index[B.i[b]], B.j[b] = new_index[B.j[b]];
+  B.for_each_array([&](auto& v) { compact(v, bond_to, nb); });
 }
 
 void Bonds::resize(int nb) {

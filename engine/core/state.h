@@ -61,15 +61,20 @@ struct Particles {
   // Depth crushed off the sphere by the hull (m; model/hull_contact.h). Sized n only when
   // wall.crushing_strength > 0, otherwise empty.                                 n or 0
   std::vector<double> crushed;
+  // The moving window's tile particle each sphere copies (sim/ice_window.h). Sized n only
+  // with window.enabled, otherwise empty.                                      n or 0
+  std::vector<int32_t> tile;
 
   int size() const { return static_cast<int>(pos.size()); }
   void resize(int n);
+  // Grows every array in use (sized n) to n_new, the new entries zero.
+  void grow(int n_new);
   // Calls f on every per-particle array (for reordering or compacting them all at once).
   template <class F>
   void for_each_array(F&& f) {
     f(pos), f(vel), f(omega), f(force), f(torque), f(radius), f(mass), f(inertia), f(volume);
     f(cell_height), f(anchor);
-    f(flags), f(broken), f(damage), f(stress), f(crushed);
+    f(flags), f(broken), f(damage), f(stress), f(crushed), f(tile);
   }
 };
 // clang-format on
@@ -130,6 +135,8 @@ struct Bonds {
 
   int size() const { return static_cast<int>(i.size()); }
   void resize(int nb);
+  // Grows every per-bond array in use (sized nb) to nb_new: the new bonds intact and unloaded.
+  void grow(int nb_new);
   // Calls f on every per-bond array (not `types` or `block_start`); the creation parameters
   // are among them, and are empty once the Simulation has released them.
   template <class F>
@@ -150,6 +157,11 @@ struct Incidence {
   std::vector<uint8_t> first;     // 1 if p is the item's first particle
 };
 // clang-format on
+
+// Removes the particles with new_index[k] < 0 and every bond that touches one, in place; the
+// rest keep their order, particle k becoming new_index[k] (increasing over the kept ones,
+// `kept` of them) and each kept bond's ends renumbered. Arrays not in use stay empty.
+void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept);
 
 // One recorded bond break.
 // (a table of type, name, meaning (unit) and length: kept as aligned by hand)

@@ -56,10 +56,12 @@ int lattice_layers(const IceParams& ice) {
   return packing_layers(packing_spec(ice));
 }
 
-IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
+IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B, IceTile* tile) {
   Packing pk;
   try {
-    pk = make_packing(packing_spec(p.ice));
+    PackingSpec spec = packing_spec(p.ice);
+    spec.periodic_x = tile != nullptr;
+    pk = make_packing(spec);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("ice cover (ice.packing = ") + p.ice.packing +
                              "): " + e.what());
@@ -108,7 +110,55 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B) {
 
   // Bonds between the packing's bonded pairs (none when bonds are off or have no strength).
   const bool bonded = p.bond.enabled && p.bond.strength > 0 && p.bond.shear_strength > 0;
-  B = bonded ? make_bonds(P, pk.bonds, p.bond) : Bonds{};
+  if (!tile) {
+    B = bonded ? make_bonds(P, pk.bonds, p.bond) : Bonds{};
+    return c;
+  }
+  // The moving window: the period, and copy 0 without the pairs that wrap into copy 1.
+  IceTile& T = *tile;
+  T.pos = P.pos, T.radius = P.radius, T.mass = P.mass, T.inertia = P.inertia;
+  T.volume = P.volume, T.cell_height = P.cell_height;
+  T.u.resize(n), T.side.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    T.u[k] = pk.pos[k].x;
+    T.side[k] = p.boundary.enabled && std::min(pk.pos[k].y, pk.width - pk.pos[k].y) < band;
+  }
+  T.period = pk.length, T.band = band;
+  std::vector<std::pair<int, int>> pairs = bonded ? pk.bonds : std::vector<std::pair<int, int>>{};
+  const int ntb = static_cast<int>(pairs.size());
+  T.bi.resize(ntb), T.bj.resize(ntb), T.wraps.resize(ntb);
+  std::vector<std::pair<int, int>> inside;
+  std::vector<uint32_t> inside_pair;
+  double longest = 0;
+  for (int t = 0; t < ntb; ++t) {
+    T.bi[t] = pairs[t].first, T.bj[t] = pairs[t].second, T.wraps[t] = pk.wraps(pairs[t]);
+    if (!T.wraps[t]) inside.push_back(pairs[t]), inside_pair.push_back(static_cast<uint32_t>(t));
+  }
+  // The pairs' creation parameters, a wrapping pair's length taken across the period's end.
+  T.creation = make_bonds(P, pairs, p.bond);
+  for (int t = 0; t < ntb; ++t) {
+    if (T.wraps[t]) {
+      Vec3 d = P.pos[T.bj[t]] - P.pos[T.bi[t]];
+      d.x -= T.period * std::round(d.x / T.period);
+      T.creation.length0[t] = norm(d);
+      T.creation.kn[t] = p.bond.modulus / T.creation.length0[t];
+      T.creation.ks[t] = p.bond.shear_ratio * T.creation.kn[t];
+    }
+    longest = std::max(longest, T.creation.length0[t]);
+  }
+  double dmax = 0;
+  for (double r : P.radius) dmax = std::max(dmax, 2 * r);
+  T.reach = std::max(longest, dmax) + dmax;
+  T.bond_start.assign(n + 1, 0);
+  for (int t = 0; t < ntb; ++t) ++T.bond_start[T.bi[t] + 1], ++T.bond_start[T.bj[t] + 1];
+  for (int k = 0; k < n; ++k) T.bond_start[k + 1] += T.bond_start[k];
+  T.bond_of.assign(2 * static_cast<size_t>(ntb), 0);
+  std::vector<int32_t> fill(T.bond_start.begin(), T.bond_start.end() - 1);
+  for (int t = 0; t < ntb; ++t) T.bond_of[fill[T.bi[t]]++] = t, T.bond_of[fill[T.bj[t]]++] = t;
+  B = bonded ? make_bonds(P, inside, p.bond) : Bonds{};
+  for (size_t b = 0; b < inside_pair.size(); ++b) B.type[b] = inside_pair[b];
+  P.tile.resize(n);
+  for (int k = 0; k < n; ++k) P.tile[k] = k;
   return c;
 }
 

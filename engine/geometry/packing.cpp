@@ -24,14 +24,19 @@ struct Rng {
 constexpr double kRandomAreaFraction = 0.80;  // discs' plan area over the plate's
 constexpr double kRandomBondGap = 0.05;       // bonded when the gap is below this x mean diameter
 
-// A uniform grid over the plan of the plate for neighbour searches.
+// A uniform grid over the plan of the plate for neighbour searches. With a period > 0 the
+// plate repeats along x: the columns wrap around, and separations are taken to the nearest
+// image (the grid then needs at least three columns, so no column is visited twice).
 struct Grid {
-  double cell = 1, x0 = 0, y0 = 0;
+  double cell = 1, x0 = 0, y0 = 0, period = 0;
   int nx = 1, ny = 1;
   std::vector<int> start, items;
-  void build(const std::vector<Vec3>& pos, double cell_size, double length, double width) {
+  void build(const std::vector<Vec3>& pos, double cell_size, double length, double width,
+             double period_x = 0) {
     cell = cell_size;
+    period = period_x;
     nx = std::max(1, static_cast<int>(std::ceil(length / cell)));
+    if (period > 0) nx = std::max(1, static_cast<int>(std::floor(period / cell)));
     ny = std::max(1, static_cast<int>(std::ceil(width / cell)));
     const int n = static_cast<int>(pos.size());
     start.assign(static_cast<size_t>(nx) * ny + 1, 0);
@@ -45,32 +50,49 @@ struct Grid {
     std::vector<int> fill(start.begin(), start.end() - 1);
     for (int k = 0; k < n; ++k) items[fill[of[k]]++] = k;
   }
-  int cx(double x) const { return std::clamp(static_cast<int>(std::floor(x / cell)), 0, nx - 1); }
+  int cx(double x) const {
+    if (period > 0) {
+      const int c = static_cast<int>(std::floor(x / period * nx));
+      return ((c % nx) + nx) % nx;
+    }
+    return std::clamp(static_cast<int>(std::floor(x / cell)), 0, nx - 1);
+  }
   int cy(double y) const { return std::clamp(static_cast<int>(std::floor(y / cell)), 0, ny - 1); }
   int index(const Vec3& p) const { return cx(p.x) * ny + cy(p.y); }
+  // b - a, to the nearest image along x when periodic.
+  Vec3 sep(const Vec3& a, const Vec3& b) const {
+    Vec3 d = b - a;
+    if (period > 0) d.x -= period * std::round(d.x / period);
+    return d;
+  }
   // Calls f(j) for every item in the cells around p (3 x 3).
   template <class F>
   void around(const Vec3& p, F&& f) const {
     const int ix = cx(p.x), iy = cy(p.y);
-    for (int a = std::max(0, ix - 1); a <= std::min(nx - 1, ix + 1); ++a)
+    const bool wrap = period > 0 && nx >= 3;
+    const int a0 = wrap ? ix - 1 : std::max(0, ix - 1),
+              a1 = wrap ? ix + 1 : std::min(nx - 1, ix + 1);
+    for (int a = a0; a <= a1; ++a)
       for (int b = std::max(0, iy - 1); b <= std::min(ny - 1, iy + 1); ++b) {
-        const int c = a * ny + b;
+        const int c = ((a % nx + nx) % nx) * ny + b;
         for (int e = start[c]; e < start[c + 1]; ++e) f(items[e]);
       }
   }
 };
 
 // Pairs of spheres whose surfaces are within `gap` (m) of each other, i < j, sorted. The
-// grid's cells must be at least the largest diameter plus the gap.
-std::vector<std::pair<int, int>> near_pairs(const Packing& P, double gap, double cell) {
+// grid's cells must be at least the largest diameter plus the gap. `period` > 0: the plate
+// repeats along x with it, and pairs across x = 0 are found too.
+std::vector<std::pair<int, int>> near_pairs(const Packing& P, double gap, double cell,
+                                            double period = 0) {
   Grid g;
-  g.build(P.pos, cell, P.length + cell, P.width + cell);
+  g.build(P.pos, cell, P.length + cell, P.width + cell, period);
   std::vector<std::pair<int, int>> out;
   for (int i = 0; i < P.size(); ++i)
     g.around(P.pos[i], [&](int j) {
       if (j <= i) return;
       const double lim = P.radius[i] + P.radius[j] + gap;
-      if (norm2(P.pos[j] - P.pos[i]) <= lim * lim) out.emplace_back(i, j);
+      if (norm2(g.sep(P.pos[i], P.pos[j])) <= lim * lim) out.emplace_back(i, j);
     });
   std::sort(out.begin(), out.end());
   return out;
@@ -105,7 +127,10 @@ void cubic(const PackingSpec& s, Packing& P) {
         if (iz + 1 < n) P.bonds.emplace_back(k, index(ix, iy, iz + 1));
         if (iy + 1 < P.ny) P.bonds.emplace_back(k, index(ix, iy + 1, iz));
         if (ix + 1 < P.nx) P.bonds.emplace_back(k, index(ix + 1, iy, iz));
+        if (ix + 1 == P.nx && s.periodic_x && P.nx >= 3)  // to the next period's first column
+          P.bonds.emplace_back(index(0, iy, iz), k);
       }
+  if (s.periodic_x) std::sort(P.bonds.begin(), P.bonds.end());
 }
 
 void hcp(const PackingSpec& s, Packing& P) {
@@ -134,7 +159,7 @@ void hcp(const PackingSpec& s, Packing& P) {
                                             0.5 * d + iy * dy + by, (iz + 0.5) * P.cell_height};
       }
   // Touching neighbours: at distance d, to rounding.
-  P.bonds = near_pairs(P, 1e-9 * d, 1.5 * d);
+  P.bonds = near_pairs(P, 1e-9 * d, 1.5 * d, s.periodic_x ? P.length : 0.0);
 }
 
 void random_packing(const PackingSpec& s, Packing& P) {
@@ -163,6 +188,19 @@ void random_packing(const PackingSpec& s, Packing& P) {
     throw std::invalid_argument("random cover of " + std::to_string(count) +
                                 " particles is too large");
   const int n = static_cast<int>(count);
+  // Periodic along x: discs are pushed across x = 0 and x = length as across any other line,
+  // and each stays in [0, length) by whole periods.
+  const double per = s.periodic_x ? s.length : 0.0;
+  if (per > 0 && per < 3 * (2 * rmax + 2 * rm))
+    throw std::invalid_argument("a periodic plate must be at least three search cells long (" +
+                                std::to_string(3 * (2 * rmax + 2 * rm)) + " m)");
+  auto keep_in = [&](Vec3& x, double r) {
+    if (per > 0)
+      x.x -= per * std::floor(x.x / per);
+    else
+      x.x = std::clamp(x.x, r, s.length - r);
+    x.y = std::clamp(x.y, r, s.width - r);
+  };
   Rng rng{s.seed};
   P.radius.resize(n);
   P.pos.resize(n);
@@ -175,7 +213,8 @@ void random_packing(const PackingSpec& s, Packing& P) {
     const long long b = static_cast<long long>(k) * blocks / n;
     const double x = (static_cast<double>(b / by) + rng.uniform()) * wx,
                  y = (static_cast<double>(b % by) + rng.uniform()) * wy;
-    P.pos[k] = {std::clamp(x, r, s.length - r), std::clamp(y, r, s.width - r), 0.5 * s.thickness};
+    P.pos[k] = {per > 0 ? x : std::clamp(x, r, s.length - r), std::clamp(y, r, s.width - r),
+                0.5 * s.thickness};
   }
   // Grow the discs from 0.7 of their radii to their full size in ten steps, and at each step
   // push overlapping pairs apart, each disc by half the overlap along the line of centres,
@@ -190,12 +229,12 @@ void random_packing(const PackingSpec& s, Packing& P) {
     for (int k = 0; k < n; ++k) P.radius[k] = full[k] * scale;
     const int sweeps = stage == stages ? 3000 : 20;
     for (int it = 0; it < sweeps; ++it) {
-      if (it % 4 == 0) g.build(P.pos, 2 * rmax + 0.2 * rm, s.length, s.width);
+      if (it % 4 == 0) g.build(P.pos, 2 * rmax + 0.2 * rm, s.length, s.width, per);
       double worst = 0;
       for (int i = 0; i < n; ++i)
         g.around(P.pos[i], [&](int j) {
           if (j <= i) return;
-          Vec3 dx = P.pos[j] - P.pos[i];
+          Vec3 dx = g.sep(P.pos[i], P.pos[j]);
           dx.z = 0;
           const double dist2 = norm2(dx), sum = P.radius[i] + P.radius[j];
           if (dist2 >= sum * sum) return;
@@ -207,8 +246,7 @@ void random_packing(const PackingSpec& s, Packing& P) {
             Vec3& x = P.pos[k];
             const double r = P.radius[k];
             x += u * (k == i ? -0.5 * ov : 0.5 * ov);
-            x.x = std::clamp(x.x, r, s.length - r);
-            x.y = std::clamp(x.y, r, s.width - r);
+            keep_in(x, r);
           }
         });
       if (stage == stages && worst < 0.02 * rm) break;
@@ -216,11 +254,11 @@ void random_packing(const PackingSpec& s, Packing& P) {
   }
   // What overlap is left goes by shrinking the pair's radii until they just touch: no pair
   // starts pressed together (the contact would load its bond at t = 0).
-  g.build(P.pos, 2 * rmax, s.length, s.width);
+  g.build(P.pos, 2 * rmax, s.length, s.width, per);
   for (int i = 0; i < n; ++i)
     g.around(P.pos[i], [&](int j) {
       if (j <= i) return;
-      const double dist = norm(P.pos[j] - P.pos[i]), sum = P.radius[i] + P.radius[j];
+      const double dist = norm(g.sep(P.pos[i], P.pos[j])), sum = P.radius[i] + P.radius[j];
       if (dist < sum) {
         const double cut = 0.5 * (sum - dist) * (1 + 1e-9) + 1e-12 * rm;
         P.radius[i] -= cut;
@@ -245,17 +283,17 @@ void random_packing(const PackingSpec& s, Packing& P) {
   P.radius.swap(rad);
   // Bonds where the surfaces are within the gap; a sphere left with fewer than three is tied
   // to its nearest neighbours (within half a mean diameter) so that none rattles loose.
-  P.bonds = near_pairs(P, kRandomBondGap * 2 * rm, 2 * rmax + 2 * rm);
+  P.bonds = near_pairs(P, kRandomBondGap * 2 * rm, 2 * rmax + 2 * rm, per);
   std::vector<int> degree(n, 0);
   for (const auto& [i, j] : P.bonds) ++degree[i], ++degree[j];
-  g.build(P.pos, 2 * rmax + rm, s.length, s.width);
+  g.build(P.pos, 2 * rmax + rm, s.length, s.width, per);
   std::vector<std::pair<int, int>> extra;
   for (int i = 0; i < n; ++i) {
     if (degree[i] >= 3) continue;
     std::vector<std::pair<double, int>> near;
     g.around(P.pos[i], [&](int j) {
       if (j == i) return;
-      const double gap = norm(P.pos[j] - P.pos[i]) - P.radius[i] - P.radius[j];
+      const double gap = norm(g.sep(P.pos[i], P.pos[j])) - P.radius[i] - P.radius[j];
       if (gap >= kRandomBondGap * 2 * rm && gap < rm) near.emplace_back(gap, j);
     });
     std::sort(near.begin(), near.end());
@@ -274,6 +312,39 @@ void random_packing(const PackingSpec& s, Packing& P) {
   P.volume.resize(n);
   for (int k = 0; k < n; ++k)
     P.volume[k] = s.length * s.width * s.thickness * P.radius[k] * P.radius[k] / sum_r2;
+}
+
+// A periodic packing's spheres brought into [0, length) along x by whole periods (hcp's
+// shifted rows reach past the end) and put in order along the plate, columns of one diameter,
+// then y, then z, so that bonded spheres have near indices (the bond blocks' width) and a
+// window that adds the packing strip by strip appends its spheres in order.
+void periodic_order(Packing& P) {
+  const int n = P.size();
+  if (P.length < 6 * P.diameter)
+    throw std::invalid_argument("a periodic plate must be at least six sphere diameters long (" +
+                                std::to_string(6 * P.diameter) + " m)");
+  for (Vec3& x : P.pos) x.x -= P.length * std::floor(x.x / P.length);
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const double col = P.diameter;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const double ca = std::floor(P.pos[a].x / col), cb = std::floor(P.pos[b].x / col);
+    if (ca != cb) return ca < cb;
+    if (P.pos[a].y != P.pos[b].y) return P.pos[a].y < P.pos[b].y;
+    return P.pos[a].z < P.pos[b].z;
+  });
+  std::vector<int> to(n);
+  for (int k = 0; k < n; ++k) to[order[k]] = k;
+  auto permute = [&](auto& v) {
+    auto old = v;
+    for (int k = 0; k < n; ++k) v[k] = old[order[k]];
+  };
+  permute(P.pos), permute(P.radius), permute(P.volume);
+  for (auto& [i, j] : P.bonds) {
+    const int a = to[i], b = to[j];
+    i = std::min(a, b), j = std::max(a, b);
+  }
+  std::sort(P.bonds.begin(), P.bonds.end());
 }
 
 }  // namespace
@@ -323,6 +394,7 @@ Packing make_packing(const PackingSpec& s) {
       random_packing(s, P);
       break;
   }
+  if (s.periodic_x) periodic_order(P);
   return P;
 }
 

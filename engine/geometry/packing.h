@@ -40,6 +40,13 @@ struct PackingSpec {
   double spacing_ratio = 1;  // cubic: lattice spacing over sphere diameter (< 1: overlapping start)
   double radius_spread = 0;  // random: radii uniform in r_mean (1 +- radius_spread)
   uint64_t seed = 1;         // random: the realisation
+  // The plate repeats along x with the period `length` (the moving window's cover, sim/
+  // ice_window.h): random places and pushes apart its discs across x = 0 and x = length as
+  // across any other line, and the bonds include the pairs that join a sphere near the end to
+  // one near the start of the next period. Such a wrapping pair is told by its ends' x
+  // differing by more than half the period (Packing::wraps). The lattices' period is their
+  // own length, nx times the spacing.
+  bool periodic_x = false;
 };
 
 struct Packing {
@@ -54,6 +61,12 @@ struct Packing {
          width = 0;    // m, plan extent the cells fill (volumes sum to length width thickness)
   int nx = 0, ny = 0;  // lattice counts along x and y (0 for random)
   int size() const { return static_cast<int>(pos.size()); }
+  // A bond of a periodic packing that joins the end of one period to the start of the next:
+  // its lower-x end is in the next period (PackingSpec::periodic_x).
+  bool wraps(const std::pair<int, int>& b) const {
+    const double dx = pos[b.second].x - pos[b.first].x;
+    return dx > 0.5 * length || dx < -0.5 * length;
+  }
 };
 
 // Layers through the thickness: spec.layers when set, else round(h / d) clamped to >= 1;

@@ -196,6 +196,20 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
   return {dissipated, elastic, work, active};
 }
 
+double contact_stored_energy(const Particles& P, const PairList& L, const ContactParams& cp) {
+  const double kn = cp.kn, ks = cp.ks_ratio * cp.kn;
+  double e = 0;
+  for (int q = 0; q < L.size(); ++q) {
+    const int i = L.i[q], j = L.j[q];
+    const Vec3 d = P.pos[j] - P.pos[i];
+    const double dist2 = norm2(d), rsum = P.radius[i] + P.radius[j];
+    if (dist2 >= rsum * rsum || dist2 == 0) continue;  // apart: as contact_forces counts it
+    const double overlap = rsum - std::sqrt(dist2);
+    e += 0.5 * kn * overlap * overlap + 0.5 * ks * norm2(L.shear[q]);
+  }
+  return e;
+}
+
 void rest_contact_runs(const Particles& P, const PairList& L, const ContactParams& cp,
                        const uint8_t* asleep, std::vector<uint8_t>& rests,
                        std::vector<double>& energy) {

@@ -34,6 +34,10 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
                                  double dt, const RestingRuns* rest = nullptr,
                                  int lanes = kContactLanes);
 
+// The energy stored in the listed pairs' springs at the particles' present positions (J), as
+// contact_forces counts it: 1/2 K_n overlap^2 + 1/2 K_s |x_s|^2 over the touching pairs.
+double contact_stored_energy(const Particles& P, const PairList& L, const ContactParams& cp);
+
 // Marks the runs of kRestingRun listed pairs wholly at rest, both spheres of every pair asleep
 // (`asleep` per particle), in `rests`, and the stored energy each such run holds (J), as
 // contact_forces would count it pair by pair, in `energy`; both sized to the runs.

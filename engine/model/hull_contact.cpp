@@ -232,25 +232,7 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
     if (!drop) new_index[k] = kept++;
   }
   if (kept == n) return 0;
-  // Compact in place (new_index[k] <= k, so a forward pass never overwrites what it has yet
-  // to read), then trim each array: a copy of the whole state would double the memory a
-  // large cover needs at the start. Trimming reallocates one array at a time.
-  auto compact = [](auto& v, const std::vector<int32_t>& to, int count) {
-    if (v.size() != to.size()) return;  // an array not in use
-    for (size_t k = 0; k < to.size(); ++k)
-      if (to[k] >= 0) v[to[k]] = v[k];
-    v.resize(count);
-    v.shrink_to_fit();
-  };
-  P.for_each_array([&](auto& v) { compact(v, new_index, kept); });
-  // A bond stays if both its spheres do; its ends are renumbered.
-  const int nb0 = B.size();
-  std::vector<int32_t> bond_to(nb0, -1);
-  int nb = 0;
-  for (int b = 0; b < nb0; ++b)
-    if (new_index[B.i[b]] >= 0 && new_index[B.j[b]] >= 0) bond_to[b] = nb++;
-  for (int b = 0; b < nb0; ++b) B.i[b] = new_index[B.i[b]], B.j[b] = new_index[B.j[b]];
-  B.for_each_array([&](auto& v) { compact(v, bond_to, nb); });
+  remove_particles(P, B, new_index, kept);
   return n - kept;
 }
 

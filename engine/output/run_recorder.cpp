@@ -1,4 +1,5 @@
 #include "output/run_recorder.h"
+#include "sim/ice_window.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -102,12 +103,12 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
   std::string header = "t,fx,fy,fz,resistance,yaw_moment,stem_travel,bonds_intact,bonds_broken";
   for (const char* name : kHullRegionNames) header += std::string(",resistance_") + name;
   for (const char* name : analysis::kIceStateNames) header += std::string(",resistance_") + name;
-  header += ",ship_speed,heave,roll,pitch,yaw,awake";
+  header += ",ship_speed,heave,roll,pitch,yaw,awake,spheres";
   std::fprintf(forces_, "%s\n", header.c_str());
   std::fprintf(energy_,
                "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,"
                "buoyancy,hull_work,"
-               "dissipated,"
+               "dissipated,window_exchange,"
                "balance_error\n");
   check(forces_, "forces.csv");
 }
@@ -165,12 +166,12 @@ void RunRecorder::emit(const ForceRow& r, const Energy& e) {
                r.bonds_broken);
   for (double v : r.resistance_by_region) std::fprintf(forces_, ",%.9g", v);
   for (double v : r.resistance_by_state) std::fprintf(forces_, ",%.9g", v);
-  std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.6f", r.motion.speed, r.motion.heave,
-               r.motion.roll, r.motion.pitch, r.motion.yaw, r.awake);
+  std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%d", r.motion.speed, r.motion.heave,
+               r.motion.roll, r.motion.pitch, r.motion.yaw, r.awake, r.spheres);
   std::fputc('\n', forces_);
-  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t, e.kinetic,
-               e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic, e.gravity,
-               e.buoyancy, e.hull_work, e.dissipated, e.balance());
+  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t,
+               e.kinetic, e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic,
+               e.gravity, e.buoyancy, e.hull_work, e.dissipated, e.window_exchange, e.balance());
   check(forces_, "forces.csv");
   check(energy_, "energy.csv");
 }
@@ -428,20 +429,28 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
     const analysis::SteadyNeed need = analysis::steady_stage_need(
         in, -sim.stem_travel(0) / p.ship.speed, p.ship.speed, p.run.duration);
     // Rounded up, so that a scene given these figures does have its steady stage.
+    // The moving window's ice goes on: only the duration can be short.
+    const bool endless = !std::isfinite(need.ice_length_m);
+    char length_text[64] = "";
+    if (!endless)
+      std::snprintf(length_text, sizeof length_text, "ice.length >= %.1f m and ",
+                    std::ceil(need.ice_length_m * 10) / 10);
     char line[400];
     std::snprintf(line, sizeof line,
-                  "no steady stage: %s; one of %.0f %% of the record needs ice.length >= %.1f m "
-                  "and run.duration >= %.2f s (summary.json no_steady_stage)%s%s",
-                  st.reason.c_str(), 100 * in.min_steady_fraction,
-                  std::ceil(need.ice_length_m * 10) / 10, std::ceil(need.duration_s * 100) / 100,
-                  contact_text.empty() ? "" : "; ", contact_text.c_str());
+                  "no steady stage: %s; one of %.0f %% of the record needs %srun.duration >= "
+                  "%.2f s (summary.json no_steady_stage)%s%s",
+                  st.reason.c_str(), 100 * in.min_steady_fraction, length_text,
+                  std::ceil(need.duration_s * 100) / 100, contact_text.empty() ? "" : "; ",
+                  contact_text.c_str());
     stage_message_ = line;
-    j["no_steady_stage"] = {{"reason", st.reason},
-                            {"needs_ice_length_m", std::ceil(need.ice_length_m * 10) / 10},
-                            {"needs_duration_s", std::ceil(need.duration_s * 100) / 100},
-                            {"bow_length_m", in.bow_length_m},
-                            {"far_margin_m", in.far_margin_m},
-                            {"min_steady_fraction", in.min_steady_fraction}};
+    j["no_steady_stage"] = {
+        {"reason", st.reason},
+        {"needs_ice_length_m",
+         endless ? json(nullptr) : json(std::ceil(need.ice_length_m * 10) / 10)},
+        {"needs_duration_s", std::ceil(need.duration_s * 100) / 100},
+        {"bow_length_m", in.bow_length_m},
+        {"far_margin_m", in.far_margin_m},
+        {"min_steady_fraction", in.min_steady_fraction}};
   } else {
     j["no_steady_stage"] = nullptr;
   }
@@ -457,17 +466,21 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
     whole.bow_length_m = whole.hull_length_m;  // the stage starts when the stern is in
     const analysis::SteadyNeed need = analysis::steady_stage_need(
         whole, -sim.stem_travel(0) / p.ship.speed, p.ship.speed, p.run.duration);
+    const bool endless = !std::isfinite(need.ice_length_m);  // the moving window
     const double l = std::ceil(need.ice_length_m * 10) / 10,
                  d = std::ceil(need.duration_s * 100) / 100;
-    j["whole_hull_needs"] = {
-        {"ice_length_m", l}, {"duration_s", d}, {"waterline_length_m", sim.waterline_length()}};
+    j["whole_hull_needs"] = {{"ice_length_m", endless ? json(nullptr) : json(l)},
+                             {"duration_s", d},
+                             {"waterline_length_m", sim.waterline_length()}};
     if (!st.steady.empty) {
+      char length_text[64] = "";
+      if (!endless) std::snprintf(length_text, sizeof length_text, "ice.length >= %.1f m and ", l);
       char line[300];
       std::snprintf(line, sizeof line,
                     "the steady stage is the bow in the ice only: the whole hull (%.1f m at the "
-                    "water line) never was, which needs ice.length >= %.1f m and run.duration >= "
-                    "%.2f s (summary.json whole_hull_needs)",
-                    sim.waterline_length(), l, d);
+                    "water line) never was, which needs %srun.duration >= %.2f s (summary.json "
+                    "whole_hull_needs)",
+                    sim.waterline_length(), length_text, d);
       stage_message_ = line;
     }
   }
@@ -485,6 +498,26 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["particles"] = sim.particles().size();
   j["bonds"] = sim.bonds_total();
   j["removed_at_start"] = sim.removed_at_start();
+  // The moving window (sim/ice_window.h): what it added and removed; null without it.
+  if (const WindowState* win = sim.window_state()) {
+    const double margin = stage_input(sim).far_margin_m;
+    j["window"] = {{"ahead_m", p.window.ahead},
+                   {"far_margin_m", margin},
+                   {"ahead_clears_far_margin", p.window.ahead >= margin},
+                   {"astern_m", p.window.astern},
+                   {"strip_m", p.window.strip},
+                   {"front_x_m", p.ice.start_x + win->front},
+                   {"shifts", win->shifts},
+                   {"spheres_added", win->spheres_added},
+                   {"spheres_removed", win->spheres_removed},
+                   {"bonds_added", win->bonds_added},
+                   {"bonds_removed", win->bonds_removed},
+                   {"band_released", win->band_released},
+                   {"exchange_j", win->exchange},
+                   {"mean_spheres", sim.mean_spheres()}};
+  } else {
+    j["window"] = nullptr;
+  }
   j["bonds_broken"] = sim.bonds_broken();
   // Crushing at the hull (wall.crushing_strength): the work it took, J; null without it.
   j["hull_crushing_work_j"] = sim.params().wall.crushing_strength > 0 && sim.params().ship.enabled
@@ -502,7 +535,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["wall_seconds"] = wall;
   j["threads"] = threads;
   j["particle_steps_per_second"] =
-      wall > 0 ? sim.particles().size() * static_cast<double>(sim.steps()) / wall : 0.0;
+      wall > 0 ? sim.mean_spheres() * static_cast<double>(sim.steps()) / wall : 0.0;
   // Sleeping ice: whether it was on, and the mean fraction of the spheres awake per step.
   j["sleep"] = sim.sleeping_in_use();
   j["sleep_speed"] =

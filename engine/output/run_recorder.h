@@ -33,6 +33,7 @@ struct ForceRow {
   double resistance_by_state[analysis::kIceStates] = {};
   ShipMotion motion;  // at the interval's end (not a mean): speed, heave and attitude
   double awake = 0;   // mean fraction of the spheres awake (sleeping ice, sim/sleep.h; 1 without)
+  int spheres = 0;    // spheres in the cover at the interval's end (the moving window's vary)
 };
 
 // The three stages of a run (seed Fig. 6), planned from the ship's motion and the geometry

@@ -151,6 +151,14 @@ const std::vector<Key>& keys() {
           "tether damping over critical"),
       BOOL("boundary.vertical", boundary.vertical,
            "the boundary also holds the band's height (as the surrounding ice field does)"),
+      BOOL("window.enabled", window.enabled,
+           "the cover moves with a straight ship: level ice made ahead, pieces removed astern"),
+      NUM("window.ahead", window.ahead, "m", positive(),
+          "level ice kept ahead of the waterline stem (at least the band and 4 l_c)"),
+      NUM("window.astern", window.astern, "m", non_negative(),
+          "spheres further than this behind the waterline stern are removed"),
+      NUM("window.strip", window.strip, "m", positive(),
+          "length of level ice added at the front at once"),
       BOOL("ship.enabled", ship.enabled, "a hull in the scene"),
       STR("ship.hull", ship.hull, "hull mesh (OBJ, STL, PLY), relative to the scene file"),
       NUM("ship.draft", ship.draft, "m", any(),
@@ -543,6 +551,21 @@ void validate(const Params& p) {
         throw SceneError(std::string("key '") + key + "' = \"" + text + "\": " + why, key);
     }
   }
+  if (p.window.enabled && !p.ship.enabled)
+    throw SceneError(
+        "key 'window.enabled' = true with ship.enabled = false: the window moves with the ship",
+        "window.enabled");
+  if (p.window.enabled && p.ship.turn_radius != 0)
+    throw SceneError(
+        "key 'window.enabled' = true with ship.turn_radius = " + format_number(p.ship.turn_radius) +
+            " m: the moving window follows a straight track; a turning run uses "
+            "the travel its cover allows (set window.enabled = false)",
+        "window.enabled");
+  if (p.window.enabled && !(p.window.strip < p.ice.length))
+    throw SceneError("key 'window.strip' = " + format_number(p.window.strip) +
+                         " m: expected less than ice.length (" + format_number(p.ice.length) +
+                         " m), the period of the cover the strips are cut from",
+                     "window.strip");
   if (p.ship.motion == "free" && p.ship.heave_speed != 0)
     throw SceneError("key 'ship.heave_speed' = " + format_number(p.ship.heave_speed) +
                          " with ship.motion = \"free\": a free hull heaves by its own forces",

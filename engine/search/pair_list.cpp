@@ -20,6 +20,25 @@ bool pair_list_stale(const Particles& P, const PairList& L, const SphereSet* mov
   return stale != 0;
 }
 
+void remap_pair_list(PairList& L, const std::vector<int32_t>& new_index, int n_new) {
+  const int np0 = L.size();
+  int np = 0;
+  for (int q = 0; q < np0; ++q) {
+    const int i = new_index.empty() ? L.i[q] : new_index[L.i[q]],
+              j = new_index.empty() ? L.j[q] : new_index[L.j[q]];
+    if (i < 0 || j < 0) continue;
+    L.i[np] = i, L.j[np] = j, L.shear[np] = L.shear[q];
+    L.f_on_i[np] = L.f_on_i[q], L.lever_torque[np] = L.lever_torque[q];
+    ++np;
+  }
+  L.i.resize(np), L.j.resize(np), L.shear.resize(np), L.f_on_i.resize(np);
+  L.lever_torque.resize(np);
+  L.start.assign(static_cast<size_t>(n_new) + 1, 0);
+  for (int q = 0; q < np; ++q) ++L.start[L.i[q] + 1];
+  for (int k = 0; k < n_new; ++k) L.start[k + 1] += L.start[k];
+  L.pos_at_build.clear();  // stale: the next pair_list_stale asks for a build
+}
+
 void build_pair_list(const Particles& P, PairList& L, CellGrid& g) {
   const int n = P.size();
   L.builds++;

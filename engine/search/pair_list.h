@@ -38,6 +38,12 @@ struct CellGrid {
 // that moved since the last check (null: any may have); the others stand where they stood.
 bool pair_list_stale(const Particles& P, const PairList& L, const SphereSet* moved = nullptr);
 
+// Renumbers the listed pairs after spheres were removed (new_index[k] < 0) or appended (the
+// list then has n_new spheres, the appended ones without pairs), keeping each kept pair's
+// shear history for the next build_pair_list; the pairs of a removed sphere are dropped.
+// new_index must increase over the kept spheres.
+void remap_pair_list(PairList& L, const std::vector<int32_t>& new_index, int n_new);
+
 // Rebuilds the list: every pair within r_i + r_j + skin, keeping the shear history of pairs
 // that were already listed.
 void build_pair_list(const Particles& P, PairList& L, CellGrid& grid);

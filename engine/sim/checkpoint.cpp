@@ -109,6 +109,12 @@ void Simulation::save(ByteWriter& w) const {
   w.vec(m.sleep.asleep), w.vec(m.sleep.resting), w.vec(m.sleep.quiet), w.vec(m.water_potential);
   w.pod(m.sleep.awake), w.pod(m.sleep.awake_sum), w.pod(m.sleep.steps);
   w.pod(static_cast<uint8_t>(m.sleep.stale));
+  w.pod(m.sphere_steps);
+  // The moving window: what the scene alone no longer tells (empty vectors without it).
+  const std::vector<double> none;
+  const std::vector<uint32_t> no_types;
+  w.vec(m.use_window ? P.volume : none), w.vec(m.use_window ? P.cell_height : none);
+  w.vec(P.tile), w.vec(m.use_window ? B.type : no_types), w.pod(m.win);
 }
 
 void Simulation::load(ByteReader& r) {
@@ -126,10 +132,13 @@ void Simulation::load(ByteReader& r) {
   r.vec(B.fs), r.vec(B.mn), r.vec(B.ms), r.vec(B.kappa), r.vec(B.energy0), r.vec(B.damage),
       r.vec(B.ratio);
   r.vec(B.break_time), r.vec(B.break_mode);
-  if (P.size() != n || B.size() != nb || static_cast<int>(P.vel.size()) != n)
+  // The moving window's counts change as it moves; a fixed cover's are the scene's.
+  const int n_read = P.size(), nb_read = B.size();
+  if ((!m.use_window && (n_read != n || nb_read != nb)) ||
+      static_cast<int>(P.vel.size()) != n_read || static_cast<int>(B.state.size()) != nb_read)
     throw CheckpointError(
         "the checkpoint was written for a different scene (particle or bond counts differ)");
-  if ((!P.crushed.empty() && static_cast<int>(P.crushed.size()) != n) ||
+  if ((!P.crushed.empty() && static_cast<int>(P.crushed.size()) != n_read) ||
       (P.crushed.empty() != !(m.p.wall.crushing_strength > 0 && m.use_hull)))
     throw CheckpointError(
         "the checkpoint was written for a different scene (with and without "
@@ -170,6 +179,30 @@ void Simulation::load(ByteReader& r) {
   m.sleep.awake_sum = r.pod<double>();
   m.sleep.steps = r.pod<long long>();
   m.sleep.stale = r.pod<uint8_t>() != 0;
+  m.sphere_steps = r.pod<double>();
+  {
+    std::vector<double> volume, cell_height;
+    std::vector<int32_t> tile;
+    std::vector<uint32_t> type;
+    r.vec(volume), r.vec(cell_height), r.vec(tile), r.vec(type);
+    const WindowState win = r.pod<WindowState>();
+    if (tile.empty() == m.use_window)
+      throw CheckpointError("the checkpoint was written with window.enabled = " +
+                            std::string(m.use_window ? "false" : "true") + ", this scene has " +
+                            std::string(m.use_window ? "true" : "false"));
+    if (m.use_window) {
+      if (static_cast<int>(volume.size()) != n_read || static_cast<int>(tile.size()) != n_read ||
+          static_cast<int>(cell_height.size()) != n_read ||
+          static_cast<int>(type.size()) != nb_read)
+        throw CheckpointError("the checkpoint's window is damaged (its arrays differ in length)");
+      P.volume.swap(volume), P.cell_height.swap(cell_height), P.tile.swap(tile);
+      B.type.swap(type);
+      m.win = win;
+      P.damage.assign(n_read, 0), P.stress.assign(n_read, 0);
+      block_bonds(B, n_read);  // sorted already: the blocks again
+      m.resize_per_sphere();
+    }
+  }
   if (m.use_sleep) {  // derived from what was read: the lists, the runs at rest, the sums
     list_awake(m.sleep);
     list_forced(m.sleep);

@@ -24,7 +24,9 @@ struct CheckpointError : std::runtime_error {
 // 11: sleeping ice: which sleepers rest (the rest are the fringe), and whether it is due.
 // 12: the hull's pressure-area peaks (analysis/pressure_area.h).
 // 13: the spheres' crushed depths (wall.crushing_strength; empty without it), the crushing work.
-constexpr uint32_t kCheckpointVersion = 13;
+// 14: the spheres counted per step; the moving window's spheres' cells, tiles, bond types and
+//     record (window.enabled; empty without it).
+constexpr uint32_t kCheckpointVersion = 14;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

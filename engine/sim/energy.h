@@ -25,6 +25,9 @@ struct Energy {
   double boundary_elastic = 0;  // stored in the boundary tethers
   double hull_work = 0;         // work done by the hull on the ice, cumulative
   double dissipated = 0;  // damping, friction, drag, bond softening, released tethers, cumulative
+  // The moving window (sim/ice_window.h): stored energy its new strips brought in less what
+  // the spheres removed astern carried out, cumulative; 0 without it.
+  double window_exchange = 0;
   // The step's own check of each part's books: a part's residual over one step is the change
   // of its stored energy, plus what it dissipated, plus the work its forces did on the spheres
   // (sum of F . v dt, v the half-step velocity), less the hull's work for the hull contact;
@@ -41,8 +44,9 @@ struct Energy {
     return kinetic + bond_elastic + contact_elastic + wall_elastic + boundary_elastic + gravity +
            buoyancy;
   }
-  // stored + dissipated - hull work: stays at its t = 0 value when the books close.
-  double balance() const { return stored() + dissipated - hull_work; }
+  // stored + dissipated - hull work - what the window exchanged: stays at its t = 0 value
+  // when the books close.
+  double balance() const { return stored() + dissipated - hull_work - window_exchange; }
 };
 
 }  // namespace icedem

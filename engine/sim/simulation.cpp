@@ -47,7 +47,9 @@ ShipPose Simulation::Impl::pose(double time) const {
 Simulation::Simulation(const Params& params, const TriMesh* hull_mesh)
     : impl_(std::make_unique<Impl>()) {
   impl_->p = params;
-  impl_->cover = build_ice_cover(impl_->p, impl_->P, impl_->B);
+  impl_->use_window = params.window.enabled;
+  impl_->cover =
+      build_ice_cover(impl_->p, impl_->P, impl_->B, impl_->use_window ? &impl_->tile : nullptr);
   impl_->init(hull_mesh);
 }
 
@@ -107,7 +109,23 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
   if (n == 0) throw std::runtime_error("the scene has no particles");
   m.use_bonds = m.B.size() > 0;
   block_bonds(m.B, n);  // from here on the bond indices are the sorted order's
-  bond_types(m.P, m.B, m.p.bond);
+  if (m.use_window) {
+    if (!m.use_hull) throw std::runtime_error("window.enabled needs a ship (ship.enabled)");
+    // Every bond of the window is a copy of a pair of the tile: the pairs' types serve all,
+    // and each bond's `type`, which names its pair until here, becomes the pair's type.
+    Particles ends;
+    ends.resize(m.tile.size());
+    ends.mass = m.tile.mass, ends.radius = m.tile.radius;
+    bond_types(ends, m.tile.creation, m.p.bond);
+    m.tile.types = m.tile.creation.types;
+    m.tile.type = m.tile.creation.type;
+    m.tile.creation = Bonds{};
+    for (int b = 0; b < m.B.size(); ++b) m.B.type[b] = m.tile.type[m.B.type[b]];
+    m.B.types = m.tile.types;
+    m.win.front = m.tile.period;
+  } else {
+    bond_types(m.P, m.B, m.p.bond);
+  }
   // Spheres that start overlapping push apart at once with K_n * overlap. If that is more
   // than the bond between them can carry, every bond breaks in the first steps and the
   // stored contact energy explodes the cover: refuse such a scene.
@@ -393,6 +411,70 @@ void Simulation::Impl::compute_forces() {
   dissipated += diss;
 }
 
+void Simulation::Impl::resize_per_sphere() {
+  const int n = P.size();
+  if (use_hull) {
+    hs.force.assign(n, {});
+    hs.moment.assign(n, {});
+    hs.count.assign(n, 0);
+    hs.tri.assign(n, 0);
+    hs.fn.assign(n, 0);
+    contact_tri.assign(n, 0);
+    contact_fn.assign(n, 0);
+    ice_labels.reserve(n);
+    labels_broken = -1;  // labelled again at the next step
+  }
+  size_t unbroken = 0;
+  for (int b = 0; b < B.size(); ++b) unbroken += B.state[b] != kBroken;
+  breaks.reserve(breaks.size() + unbroken);  // no growth inside a step
+  use_bonds = B.size() > 0;
+}
+
+void Simulation::Impl::advance_window() {
+  const ShipPose sp = pose(t);
+  const double stem = (sp.position + sp.rot * Vec3{stem_x, 0, 0}).x;
+  const double x0 = p.ice.start_x;  // world x of copy 0's near edge
+  const double front_x = x0 + win.front;
+  if (front_x - stem >= p.window.ahead) return;
+  const double S = p.window.strip;
+  const double front = win.front + S * std::ceil((p.window.ahead - (front_x - stem)) / S);
+  const double before =
+      energy().stored() - contact_elastic + contact_stored_energy(P, pairs, p.contact);
+
+  // Astern: every sphere further than window.astern behind the waterline stern.
+  const double stern = (sp.position + sp.rot * Vec3{stem_x - wl_len, 0, 0}).x;
+  const int n0 = P.size(), nb0 = B.size();
+  const int kept = keep_ahead_of(P, stern - p.window.astern, window_index);
+  if (kept < n0) remove_particles(P, B, window_index, kept);
+  const int nb_kept = B.size();
+  // Ahead: the next strips, and the far band moved to the new front.
+  grow_front(tile, win, P, B, front, use_boundary, window_leave);
+  double released_j = 0;
+  for (int i : window_leave) released_j += release_tether(P, i, p.boundary, k_tether);
+  dissipated += released_j;
+  win.band_released += static_cast<long long>(window_leave.size());
+  win.spheres_removed += n0 - kept;
+  win.bonds_removed += nb0 - nb_kept;
+  ++win.shifts;
+
+  // What follows the spheres and bonds: the bond blocks, the pair list (its springs kept),
+  // the per-sphere scratch, the cached stored energies.
+  block_bonds(B, P.size());
+  if (use_contacts) {
+    remap_pair_list(pairs, kept < n0 ? window_index : std::vector<int32_t>{}, P.size());
+    build_pair_list(P, pairs, grid);
+    contact_elastic = contact_stored_energy(P, pairs, p.contact);
+  }
+  resize_per_sphere();
+  if (use_boundary) {
+    boundary_elastic = 0;
+    for (int i = 0; i < P.size(); ++i)
+      if (P.flags[i] & kBoundary) boundary_elastic += tether_energy(P, i, p.boundary, k_tether);
+  }
+  win.exchange += energy().stored() - (before - released_j);
+  books_rebase = true;
+}
+
 void Simulation::step() {
   Impl& m = *impl_;
   {
@@ -408,6 +490,7 @@ void Simulation::step() {
   }
   m.t += m.dt;
   m.steps++;
+  m.sphere_steps += m.P.size();
   if (m.use_sleep) {  // what reached a sleeping sphere wakes it before its forces are due
     ScopedTimer timer(m.timers, Part::kSleep);
     const ShipPose sp = m.pose(m.t);
@@ -419,7 +502,12 @@ void Simulation::step() {
   {
     ScopedTimer timer(m.timers, Part::kIntegrate);
     if (m.free_hull) kick(m.body, m.hb, 0.5 * m.dt);
-    m.close_books(m.kick(0.5 * m.dt), false);
+    m.close_books(m.kick(0.5 * m.dt), m.books_rebase);
+    m.books_rebase = false;
+  }
+  if (m.use_window) {
+    ScopedTimer timer(m.timers, Part::kNeighbour);
+    m.advance_window();
   }
   if (m.use_sleep && m.steps % m.sleep_rules.check_every == 0) {
     ScopedTimer timer(m.timers, Part::kSleep);
@@ -465,11 +553,23 @@ const StepLimit& Simulation::step_limit() const {
 const HullLoad& Simulation::hull_load() const {
   return impl_->load;
 }
+const WindowState* Simulation::window_state() const {
+  return impl_->use_window ? &impl_->win : nullptr;
+}
+double Simulation::mean_spheres() const {
+  const Impl& m = *impl_;
+  return m.steps > 0 ? m.sphere_steps / static_cast<double>(m.steps) : m.P.size();
+}
 int Simulation::removed_at_start() const {
   return impl_->removed_at_start;
 }
 int Simulation::bonds_total() const {
   return impl_->B.size();
+}
+int Simulation::bonds_intact() const {
+  int n = 0;
+  for (uint8_t st : impl_->B.state) n += st != kBroken;
+  return n;
 }
 int Simulation::bonds_broken() const {
   return impl_->broken;
@@ -579,6 +679,7 @@ double Simulation::waterline_length() const {
   return impl_->wl_len;
 }
 double Simulation::ice_length() const {
+  if (impl_->use_window) return INFINITY;
   return impl_->cover.length;
 }
 double Simulation::waterline_stem_x() const {
@@ -586,7 +687,11 @@ double Simulation::waterline_stem_x() const {
 }
 
 Energy Simulation::energy() const {
-  const Impl& m = *impl_;
+  return impl_->energy();
+}
+
+Energy Simulation::Impl::energy() const {
+  const Impl& m = *this;
   Energy e;
   const int n = m.P.size();
   const double g = m.p.run.gravity, lvl = m.p.water.level;
@@ -609,6 +714,7 @@ Energy Simulation::energy() const {
   e.boundary_elastic = m.boundary_elastic;
   e.hull_work = m.hull_work;
   e.dissipated = m.dissipated;
+  e.window_exchange = m.win.exchange;
   for (int k = 0; k <= kLedgerParts; ++k) {
     e.step_residual[k] = m.step_residual[k];
     e.step_residual_t[k] = m.step_residual_t[k];

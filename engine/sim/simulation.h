@@ -19,6 +19,7 @@ namespace icedem {
 struct TriMesh;
 struct HullBody;
 struct HullBodyState;
+struct WindowState;
 class ByteWriter;
 class ByteReader;
 
@@ -78,7 +79,12 @@ class Simulation {
   const HullLoad& hull_load() const;  // instantaneous load of the last step
   int bonds_total() const;
   int removed_at_start() const;  // spheres removed because the hull started inside them
+  // The moving window's record (sim/ice_window.h); null without window.enabled.
+  const WindowState* window_state() const;
+  // Spheres per step over the run so far (the window's count changes; otherwise n).
+  double mean_spheres() const;
   int bonds_broken() const;
+  int bonds_intact() const;  // bonds in the cover not broken (O(bonds))
   int bonds_softening() const;
   // J spent crushing ice at the hull since the start (wall.crushing_strength; part of the
   // dissipated energy; 0 without crushing).
@@ -126,7 +132,7 @@ class Simulation {
   // Geometry the stage detector needs.
   double bow_length() const;        // m, stem to full beam along the waterline
   double waterline_length() const;  // m, stem to stern along the waterline (0 without one)
-  double ice_length() const;        // m
+  double ice_length() const;        // m; infinite with the moving window (its ice goes on)
   double waterline_stem_x() const;  // m, ship frame x of the stem at the water line
 
   // Checkpoints (sim/checkpoint.cpp): the whole dynamic state. load() expects a Simulation

@@ -9,6 +9,7 @@
 #include "model/hull_contact.h"
 #include "search/pair_list.h"
 #include "ship/free_hull.h"
+#include "sim/ice_window.h"
 #include "sim/simulation.h"
 #include "sim/sleep.h"
 
@@ -49,8 +50,16 @@ struct Simulation::Impl {
   std::vector<Vec3> hull_scratch;  // the free hull's vertices in the world, each step
   int removed_at_start = 0;        // spheres removed because the hull started on them
 
+  // The moving window (sim/ice_window.h): in use with window.enabled.
+  bool use_window = false;
+  IceTile tile;
+  WindowState win;
+  std::vector<int32_t> window_index, window_leave;  // scratch of a shift
+  bool books_rebase = false;  // the window moved: the next step's books start afresh
+
   double t = 0, dt = 0;
   long long steps = 0;
+  double sphere_steps = 0;  // sum over the steps of the sphere count
   StepLimit limit;
   double k_tether = 0;
   HullLoad load;
@@ -92,6 +101,11 @@ struct Simulation::Impl {
   double kick(double h);  // returns the kinetic energy after the kick (J)
   void close_books(double kinetic, bool first);
   void init(const TriMesh* hull_mesh);
+  Energy energy() const;
+  // Moves the window when the stem has come within window.ahead of its front (between steps).
+  void advance_window();
+  // Sizes what follows the sphere count, after the window moved or a checkpoint resized it.
+  void resize_per_sphere();
 };
 
 }  // namespace icedem

@@ -54,9 +54,11 @@ struct PairList;
 struct ShipPose;
 
 // Whether a scene's ice may sleep: run.sleep, in a scene with a ship (the hull is the
-// disturbance the rules judge by; the laboratory's specimens never sleep).
+// disturbance the rules judge by; the laboratory's specimens never sleep). The moving window
+// (window.enabled) keeps only the ice about the hull, which is awake once the ship is in it
+// (README, "Sleeping ice"): it does not sleep.
 inline bool sleep_applies(const Params& p) {
-  return p.run.sleep && p.ship.enabled;
+  return p.run.sleep && p.ship.enabled && !p.window.enabled;
 }
 
 // Simulated time between sleep checks (s), and the checks a quiet window holds.
