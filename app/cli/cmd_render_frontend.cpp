@@ -236,8 +236,9 @@ int cmd_render(int argc, char** argv) {
       named_view(view_name, render::scene_bounds(v), double(w) / h, &cam0);
       ship0 = v.ship_position;
       cam = cam0;
-    } else if (view_name == "bow" || view_name == "under") {
-      cam.target = cam0.target + (v.ship_position - ship0);  // follow the ship
+    } else if (view_name == "bow" || view_name == "under" || sim.params().window.enabled) {
+      // Follow the ship: the bow views always, every view when the cover moves with it.
+      cam.target = cam0.target + (v.ship_position - ship0);
     }
     // Pressure scale only grows, so colours mean the same from frame to frame.
     for (int t = 0; t < v.n_triangles; ++t) pmax = std::max(pmax, v.triangle_pressure[t]);
