@@ -22,17 +22,24 @@ void Particles::resize(int n) {
   tile.clear();     // sized by the moving window
 }
 
+// Exactly to the new size: a vector's own growth would double its room at each overflow.
+template <class V>
+void grow_exactly(V& v, size_t size) {
+  if (size > v.capacity()) v.reserve(size);
+  v.resize(size);
+}
+
 void Particles::grow(int n_new) {
   const size_t n = pos.size();
   for_each_array([&](auto& v) {
-    if (v.size() == n) v.resize(static_cast<size_t>(n_new));
+    if (v.size() == n) grow_exactly(v, static_cast<size_t>(n_new));
   });
 }
 
 void Bonds::grow(int nb_new) {
   const size_t nb = i.size();
   for_each_array([&](auto& v) {
-    if (v.size() == nb) v.resize(static_cast<size_t>(nb_new));
+    if (v.size() == nb) grow_exactly(v, static_cast<size_t>(nb_new));
   });
   for (size_t b = nb; b < static_cast<size_t>(nb_new); ++b) {
     state[b] = kIntact;
@@ -42,16 +49,17 @@ void Bonds::grow(int nb_new) {
   }
 }
 
-void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept) {
+void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept,
+                      bool trim) {
   // Compact in place (new_index[k] <= k, so a forward pass never overwrites what it has yet
   // to read), then trim each array: a copy of the whole state would double the memory a
   // large cover needs. Trimming reallocates one array at a time.
-  auto compact = [](auto& v, const std::vector<int32_t>& to, int count) {
+  auto compact = [trim](auto& v, const std::vector<int32_t>& to, int count) {
     if (v.size() != to.size()) return;  // an array not in use
     for (size_t k = 0; k < to.size(); ++k)
       if (to[k] >= 0) v[to[k]] = v[k];
     v.resize(count);
-    v.shrink_to_fit();
+    if (trim) v.shrink_to_fit();
   };
   P.for_each_array([&](auto& v) { compact(v, new_index, kept); });
   // A bond stays if both its spheres do; its ends are renumbered.

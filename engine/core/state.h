@@ -161,7 +161,10 @@ struct Incidence {
 // Removes the particles with new_index[k] < 0 and every bond that touches one, in place; the
 // rest keep their order, particle k becoming new_index[k] (increasing over the kept ones,
 // `kept` of them) and each kept bond's ends renumbered. Arrays not in use stay empty.
-void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept);
+// `trim`: give back the room the removed ones took (the moving window keeps it for the
+// spheres it adds next).
+void remove_particles(Particles& P, Bonds& B, const std::vector<int32_t>& new_index, int kept,
+                      bool trim = true);
 
 // One recorded bond break.
 // (a table of type, name, meaning (unit) and length: kept as aligned by hand)

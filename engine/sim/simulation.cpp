@@ -445,7 +445,7 @@ void Simulation::Impl::advance_window() {
   const double stern = (sp.position + sp.rot * Vec3{stem_x - wl_len, 0, 0}).x;
   const int n0 = P.size(), nb0 = B.size();
   const int kept = keep_ahead_of(P, stern - p.window.astern, window_index);
-  if (kept < n0) remove_particles(P, B, window_index, kept);
+  if (kept < n0) remove_particles(P, B, window_index, kept, false);
   const int nb_kept = B.size();
   // Ahead: the next strips, and the far band moved to the new front.
   grow_front(tile, win, P, B, front, use_boundary, window_leave);
