@@ -72,6 +72,10 @@ TEST(MemoryEstimate, PerItemBytesAreTheDocumentedOnes) {
   EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53 + 25);  // with a ship (53 B), sleeping ice (25 B)
   p.run.sleep = false;
   EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53);
+  // The moving window (77 B: the tile index, the period's copy of the sphere) turns sleeping off.
+  p.run.sleep = true, p.window.enabled = true;
+  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53 + 77);
+  p.window.enabled = false, p.run.sleep = false;
   p.ship.enabled = false;
   EXPECT_EQ(bytes_per_particle(p), 197 + 48);
 }

@@ -51,6 +51,9 @@ double bytes_per_particle(const Params& p) {
   // contacts for the pressure-area patches (tri i32, fn double).
   if (p.ship.enabled) b += kV + kD + kU8 + kI + kF + kI + kD;
   if (p.ship.enabled && p.wall.crushing_strength > 0) b += kD;  // Particles::crushed
+  // The moving window: Particles::tile (i32), and the period's own copy of each sphere (IceTile:
+  // pos, u, radius, mass, inertia, volume, cell_height, side) counted per sphere of the cover.
+  if (p.ship.enabled && p.window.enabled) b += kI + kV + 6 * kD + kU8;
   if (sleep_applies(p))  // SleepState: asleep, resting, wake (u8), quiet (u16), bond_start,
     b += 3 * kU8 + 2.0 + 3 * kI + kD;  // awake_list, force_list (i32); the buoyancy potential
   return b;
@@ -96,8 +99,11 @@ MemoryEstimate estimate_memory(const Params& p) {
   if (!p.contact.enabled) per_particle -= 2 * kI + kV + 4 * kI;
   // Sleeping ice lists each sphere's bonds (two i32 per bond) and marks the runs of bonds at
   // rest (a u8 and a double per run of kRestingRun).
+  // The moving window's period keeps each pair: its ends, wrap flag and type, and its CSR
+  // entries (two i32).
   const double per_bond =
-      bytes_per_bond() + (sleep_applies(p) ? 2 * kI + (kU8 + kD) / kRestingRun : 0);
+      bytes_per_bond() + (sleep_applies(p) ? 2 * kI + (kU8 + kD) / kRestingRun : 0) +
+      (p.ship.enabled && p.window.enabled ? 2 * kI + kU8 + kI + 2 * kI : 0);
   e.bytes = n * per_particle + nb * per_bond + np * bytes_per_pair();
   return e;
 }

@@ -11,6 +11,7 @@
 //   particle state (Particles)                           197 B
 //   hull scratch and pressure-area contact list (ship)   53 B
 //   crushed depth (ship, wall.crushing_strength > 0)      8 B
+//   moving window (ship, window.enabled)                  77 B, and 21 B per bond of the period
 //   sleeping ice (ship enabled, run.sleep)                 25 B, and 8.14 B per bond
 //   contact search per particle (PairList, CellGrid)     48 B
 //   contact pairs: kPairsPerParticle = 13 per particle x 122 B per pair
@@ -18,6 +19,9 @@
 // so roughly 1.9 kB per particle plus 142 B per bond (3 bonds per particle): ~2.3 kB per
 // particle in all, most of it the contact-pair provision; a bonded sheet uses far less. The hull
 // itself (per triangle) is not counted: at most 2e6 triangles.
+// With window.enabled the count is the period's (ice.length): the window then grows to about
+// (window.ahead + the waterline + window.astern) / ice.length times it, which the parameters
+// alone do not tell (the hull's length sets it); the run reports the spheres it held.
 #pragma once
 #include <string>
 
