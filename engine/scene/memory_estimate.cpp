@@ -101,9 +101,9 @@ MemoryEstimate estimate_memory(const Params& p) {
   // rest (a u8 and a double per run of kRestingRun).
   // The moving window's period keeps each pair: its ends, wrap flag and type, and its CSR
   // entries (two i32).
-  const double per_bond =
-      bytes_per_bond() + (sleep_applies(p) ? 2 * kI + (kU8 + kD) / kRestingRun : 0) +
-      (p.ship.enabled && p.window.enabled ? 2 * kI + kU8 + kI + 2 * kI : 0);
+  const double per_bond = bytes_per_bond() +
+                          (sleep_applies(p) ? 2 * kI + (kU8 + kD) / kRestingRun : 0) +
+                          (p.ship.enabled && p.window.enabled ? 2 * kI + kU8 + kI + 2 * kI : 0);
   e.bytes = n * per_particle + nb * per_bond + np * bytes_per_pair();
   return e;
 }
