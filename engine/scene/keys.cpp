@@ -154,7 +154,8 @@ const std::vector<Key>& keys() {
       BOOL("window.enabled", window.enabled,
            "the cover moves with a straight ship: level ice made ahead, pieces removed astern"),
       NUM("window.ahead", window.ahead, "m", positive(),
-          "level ice kept ahead of the waterline stem (at least the band and 2 l_c, which the run checks)"),
+          "level ice kept ahead of the waterline stem (at least the band and 2 l_c, which the run "
+          "checks)"),
       NUM("window.astern", window.astern, "m", non_negative(),
           "spheres further than this behind the waterline stern are removed"),
       NUM("window.strip", window.strip, "m", positive(),
