@@ -187,7 +187,7 @@ TEST(MovingWindow, NewStripJoinsTheCoverAsItsInteriorAndFloatsAtRest) {
 // stem (the band and 2 l_c: 6.6 m), with pieces removed 1 m behind its stern: it travels
 // 24 m, past the whole-hull stage.
 std::string window_run() {
-  const double travel = short_runs() ? 16 : 24;
+  const double travel = short_runs() ? 18 : 24;
   return source("tests/scenes/tiny-ship.toml") +
          " --set ice.length=6 --set ice.particle_diameter=0.4 --set ship.speed=3"
          " --set window.enabled=true --set window.ahead=7 --set window.astern=1"
@@ -211,20 +211,21 @@ TEST(MovingWindow, CoverFollowsTheHullNotTheDistanceAndReachesTheWholeHullStage)
   // at the packing's spheres per area (the initial 6 m cover's).
   const Csv f = read_csv(d / "forces.csv");
   ASSERT_TRUE(f.finite) << f.first_bad;
-  const size_t is = f.col("spheres"), it = f.col("t"), ib = f.col("bonds_broken"),
-               ix = f.col("stem_travel");
+  const size_t is = f.col("spheres"), ib = f.col("bonds_broken"), ix = f.col("stem_travel");
   const double per_metre = f.rows.front()[is] / 6.0;
   const double waterline = 10.0;  // small-icebreaker.obj at 0.9 m draft, about 10 m
   const double most = (7 + waterline + 1 + 2 * 1 + 1) * per_metre;
-  double largest = 0, at_end = f.rows.back()[is], at_half = 0;
+  // Flat: once the window is full (the stern a strip past the astern margin, 12 m of travel),
+  // the cover holds as many spheres to the end, within two strips.
+  double largest = 0, full_lo = INFINITY, full_hi = 0;
   for (const auto& r : f.rows) {
     largest = std::max(largest, r[is]);
-    if (r[it] <= 0.5 * f.rows.back()[it]) at_half = r[is];
+    if (r[ix] >= waterline + 1 + 1)
+      full_lo = std::min(full_lo, r[is]), full_hi = std::max(full_hi, r[is]);
   }
   EXPECT_LE(largest, most) << "the cover grows beyond the window";
-  // Flat: once the hull is in, the second half of the run carries as many spheres as the
-  // middle, within two strips.
-  EXPECT_NEAR(at_end, at_half, 2 * per_metre) << "the cover's size follows the distance";
+  ASSERT_GT(f.rows.back()[ix], waterline + 1 + 1 + 4) << "too short a run to see the window full";
+  EXPECT_LE(full_hi - full_lo, 2 * per_metre) << "the cover's size follows the distance";
   // The ship breaks new ice to the end: bonds break in the last quarter of the travel.
   double broken_at = 0;
   const double s_end = f.rows.back()[ix];
