@@ -171,6 +171,15 @@ TEST(MovingWindow, NewStripJoinsTheCoverAsItsInteriorAndFloatsAtRest) {
     EXPECT_NEAR(w->exchange, expected, 1e-6 * std::abs(expected) + 1e-3);
     const Energy e1 = sim.energy();
     EXPECT_NEAR(e1.balance(), e0.balance(), 1e-6 * std::abs(e0.stored()) + 1e-3);
+    // Each part's books go on from what the shift left it: the step after it closes as any
+    // step of ice at rest does (were the shift's exchange left in a part's books, that part's
+    // residual would be the new spheres' potential, here of order 1e5 J).
+    sim.begin_ledger_interval();
+    sim.step();
+    const Energy e2 = sim.energy();
+    for (int k = 0; k <= kLedgerParts; ++k)
+      EXPECT_LT(std::abs(e2.step_residual[k]), 1e-3)
+          << ledger_part_name(static_cast<LedgerPart>(k)) << " J";
     // At rest: after 0.3 s the new ice has not moved (its own weight and buoyancy balance).
     while (sim.time() < 0.3) sim.step();
     double vmax = 0, dz = 0;
@@ -202,8 +211,8 @@ TEST(MovingWindow, CoverFollowsTheHullNotTheDistanceAndReachesTheWholeHullStage)
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
   ASSERT_TRUE(j["window"].is_object());
   EXPECT_TRUE(j["window"]["ahead_clears_far_margin"].get<bool>()) << j["window"].dump();
-  const double wl = j["whole_hull_needs"].is_null() ? 0 : 1;  // set only without the stage
-  EXPECT_EQ(wl, 0) << j["whole_hull_needs"].dump();
+  EXPECT_TRUE(j["whole_hull_needs"].is_null())
+      << j["whole_hull_needs"].dump();  // set without the stage
   EXPECT_EQ(j["steady_basis"], "whole hull in ice");
   ASSERT_TRUE(j["stages"]["whole_hull"].is_array());
   // The cover's size: at most the window's length, ahead + waterline + astern plus a strip
@@ -254,7 +263,11 @@ TEST(MovingWindow, StoppedAndResumedRunAcrossShiftsIsBitIdentical) {
   EXPECT_EQ(slurp(d / "whole" / "breaks.csv"), slurp(d / "split" / "breaks.csv"));
   EXPECT_EQ(slurp(d / "whole" / "energy.csv"), slurp(d / "split" / "energy.csv"));
   const auto j = nlohmann::json::parse(slurp(d / "whole" / "summary.json"));
+  const auto k = nlohmann::json::parse(slurp(d / "split" / "summary.json"));
   EXPECT_GT(j["window"]["shifts"].get<int>(), 3) << "too few shifts before and after the stop";
+  EXPECT_EQ(j["window"], k["window"]);
+  // The books' step checks too: each part goes on from what the shift left it, in the state.
+  EXPECT_EQ(j["energy_watch"], k["energy_watch"]);
   fs::remove_all(d);
 }
 

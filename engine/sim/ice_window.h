@@ -18,6 +18,12 @@
 // simulation books the difference of the stored energy over the shift as
 // Energy::window_exchange, so the balance stays closed across it.
 //
+// The shift runs at the end of Simulation::step, after the step's forces and books, once
+// per strip of travel (every 2 s at 5 knots with 5 m strips). It is the one place a step can
+// allocate: the spheres' and bonds' arrays grow to exactly the window's largest count and keep
+// that room, the pair list is rebuilt, and a shift's own lists are made. The steps between
+// shifts allocate nothing.
+//
 // A straight track only (the scene refuses a turning one): the window moves along x.
 #pragma once
 #include <cstdint>

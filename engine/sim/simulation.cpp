@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -148,23 +149,16 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
 
   if (m.use_hull) {
     const int nt = hull_mesh->size();
-    m.hs.force.assign(n, {});
-    m.hs.moment.assign(n, {});
-    m.hs.count.assign(n, 0);
-    m.hs.tri.assign(n, 0);
-    m.hs.fn.assign(n, 0);
     if (m.p.wall.crushing_strength > 0) m.P.crushed.assign(n, 0.0);  // the crushed depths
     m.tri_force.assign(nt, 0);
     m.tri_region = hull_regions(*hull_mesh, m.p.ship.draft);
-    m.ice_labels.reserve(n);
     m.tri_pressure.assign(nt, 0);
     m.tri_sum.assign(nt, 0);
     m.tri_peak.assign(nt, 0);
     m.patch_load.build(*hull_mesh, m.hull.area, analysis::kPatchSide0, analysis::kPatchLevels);
-    m.contact_tri.assign(n, 0);
-    m.contact_fn.assign(n, 0);
     m.hull_world.resize(3 * static_cast<size_t>(nt));
   }
+  m.resize_per_sphere();  // the hull's per-sphere scratch, the room for the breaks
   if (m.use_boundary && m.use_bonds) {
     const double R = m.B.radius[0];
     m.k_tether = m.p.boundary.stiffness_ratio * m.B.kn[0] * kPi * R * R;
@@ -191,7 +185,6 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     m.dt = m.p.run.dt_safety * m.limit.limit;
   }
 
-  m.breaks.reserve(m.B.size());  // every bond breaks at most once: no growth inside a step
   m.pairs.skin = 0.1 * m.cover.diameter;
   m.use_sleep = sleep_applies(m.p);
   if (m.use_sleep) {
@@ -424,9 +417,10 @@ void Simulation::Impl::resize_per_sphere() {
     ice_labels.reserve(n);
     labels_broken = -1;  // labelled again at the next step
   }
+  // Every bond breaks at most once: room for each unbroken one, so no growth inside a step.
   size_t unbroken = 0;
   for (int b = 0; b < B.size(); ++b) unbroken += B.state[b] != kBroken;
-  breaks.reserve(breaks.size() + unbroken);  // no growth inside a step
+  breaks.reserve(breaks.size() + unbroken);
   use_bonds = B.size() > 0;
 }
 
@@ -438,8 +432,8 @@ void Simulation::Impl::advance_window() {
   if (front_x - stem >= p.window.ahead) return;
   const double S = p.window.strip;
   const double front = win.front + S * std::ceil((p.window.ahead - (front_x - stem)) / S);
-  const double before =
-      energy().stored() - contact_elastic + contact_stored_energy(P, pairs, p.contact);
+  Energy before = energy();
+  if (use_contacts) before.contact_elastic = contact_stored_energy(P, pairs, p.contact);
 
   // Astern: every sphere further than window.astern behind the waterline stern.
   const double stern = (sp.position + sp.rot * Vec3{stem_x - wl_len, 0, 0}).x;
@@ -471,8 +465,23 @@ void Simulation::Impl::advance_window() {
     for (int i = 0; i < P.size(); ++i)
       if (P.flags[i] & kBoundary) boundary_elastic += tether_energy(P, i, p.boundary, k_tether);
   }
-  win.exchange += energy().stored() - (before - released_j);
-  books_rebase = true;
+  const Energy after = energy();
+  win.exchange += after.stored() - (before.stored() - released_j);
+  // Each part's books go on from the stored energy the shift left it, so the next step's
+  // residuals measure that step alone (sim/energy.h).
+  auto parts = [](const Energy& e) {
+    std::array<double, kLedgerParts + 1> s{};
+    s[static_cast<int>(LedgerPart::kBonds)] = e.bond_elastic;
+    s[static_cast<int>(LedgerPart::kContacts)] = e.contact_elastic;
+    s[static_cast<int>(LedgerPart::kHull)] = e.wall_elastic;
+    s[static_cast<int>(LedgerPart::kWater)] = e.buoyancy;
+    s[static_cast<int>(LedgerPart::kBoundary)] = e.boundary_elastic;
+    s[static_cast<int>(LedgerPart::kGravity)] = e.gravity;
+    s[kLedgerParts] = e.kinetic;
+    return s;
+  };
+  const auto b = parts(before), a = parts(after);
+  for (int k = 0; k <= kLedgerParts; ++k) last_stored[k] += a[k] - b[k];
 }
 
 void Simulation::step() {
@@ -502,11 +511,10 @@ void Simulation::step() {
   {
     ScopedTimer timer(m.timers, Part::kIntegrate);
     if (m.free_hull) kick(m.body, m.hb, 0.5 * m.dt);
-    m.close_books(m.kick(0.5 * m.dt), m.books_rebase);
-    m.books_rebase = false;
+    m.close_books(m.kick(0.5 * m.dt), false);
   }
   if (m.use_window) {
-    ScopedTimer timer(m.timers, Part::kNeighbour);
+    ScopedTimer timer(m.timers, Part::kWindow);
     m.advance_window();
   }
   if (m.use_sleep && m.steps % m.sleep_rules.check_every == 0) {

@@ -55,7 +55,6 @@ struct Simulation::Impl {
   IceTile tile;
   WindowState win;
   std::vector<int32_t> window_index, window_leave;  // scratch of a shift
-  bool books_rebase = false;  // the window moved: the next step's books start afresh
 
   double t = 0, dt = 0;
   long long steps = 0;

@@ -14,11 +14,13 @@ enum class Part {
   kIntegrate,
   kSleep,
   kOutput,
+  kWindow,  // the moving window's shifts (sim/ice_window.h)
   kCount
 };
 inline const char* part_name(Part p) {
-  static const char* names[] = {"neighbour_search", "contacts",    "bonds", "hull_contact", "water",
-                                "boundary",         "integration", "sleep", "output"};
+  static const char* names[] = {
+      "neighbour_search", "contacts",    "bonds", "hull_contact", "water",
+      "boundary",         "integration", "sleep", "output",       "window"};
   return names[static_cast<int>(p)];
 }
 
