@@ -69,12 +69,12 @@ TEST(MemoryEstimate, PerItemBytesAreTheDocumentedOnes) {
   EXPECT_EQ(bytes_per_bond(), 142);
   EXPECT_EQ(bytes_per_pair(), 122);
   Params p;
-  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53 + 25);  // with a ship (53 B), sleeping ice (25 B)
+  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 126 + 25);  // a ship (126 B), sleeping ice (25 B)
   p.run.sleep = false;
-  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53);
+  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 126);
   // The moving window (77 B: the tile index, the period's copy of the sphere) turns sleeping off.
   p.run.sleep = true, p.window.enabled = true;
-  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 53 + 77);
+  EXPECT_EQ(bytes_per_particle(p), 197 + 48 + 126 + 77);
   p.window.enabled = false, p.run.sleep = false;
   p.ship.enabled = false;
   EXPECT_EQ(bytes_per_particle(p), 197 + 48);

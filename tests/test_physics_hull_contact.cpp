@@ -77,11 +77,7 @@ Result touch(const HullGeometry& H, const Vec3& x, const Vec3& v = {}, const Shi
   set_sphere(P, 0, x, kR, 970);
   P.vel[0] = v;
   Result res;
-  res.s.force.assign(1, {});
-  res.s.moment.assign(1, Vec3{});
-  res.s.count.assign(1, 0);
-  res.s.tri.assign(1, 0);
-  res.s.fn.assign(1, 0);
+  res.s.reset(1);
   res.r = hull_contact_forces(P, H, pose, wp, false, 1e-6, res.s);
   res.force = P.force[0];
   res.count = res.s.count[0];

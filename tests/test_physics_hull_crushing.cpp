@@ -46,8 +46,7 @@ struct Press {
     P.resize(1);
     set_sphere(P, 0, {0.3, -0.2, kR}, kR, kRho);
     P.crushed.assign(1, 0.0);
-    s.force.assign(1, {}), s.moment.assign(1, {}), s.count.assign(1, 0), s.tri.assign(1, 0);
-    s.fn.assign(1, 0);
+    s.reset(1);
   }
   // The normal force at overlap delta, the sphere at rest (no damping).
   HullStepResult at(double delta, double* fn) {

@@ -236,6 +236,17 @@ int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, cons
   return n - kept;
 }
 
+void HullContactScratch::reset(int n) {
+  force.assign(n, {});
+  moment.assign(n, {});
+  count.assign(n, 0);
+  tri.assign(n, 0);
+  fn.assign(n, 0);
+  searched_at.assign(n, {});
+  near_count.assign(n, kHullNoList);
+  near.assign(static_cast<size_t>(n) * kHullNear, 0);
+}
+
 HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const ShipPose& pose,
                                    const WallParams& wp, bool clamp_normal, double dt,
                                    HullContactScratch& s, SphereSet only) {
@@ -243,6 +254,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
   const double zeta = damping_ratio(wp.restitution);
   const Mat3& R = pose.rot;
   double work = 0, dissipated = 0, elastic = 0, particle_work = 0, crushing = 0;
+  int searched = 0;
   const double sigma_c = wp.crushing_strength;
   if (sigma_c > 0 && P.crushed.size() != P.pos.size())
     throw std::logic_error(
@@ -250,51 +262,90 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
         " sized to the particles");
   double* crushed = sigma_c > 0 ? P.crushed.data() : nullptr;
 #pragma omp parallel for schedule(static) \
-    reduction(+ : work, dissipated, elastic, particle_work, crushing)
+    reduction(+ : work, dissipated, elastic, particle_work, crushing, searched)
   for (int k = 0; k < n; ++k) {
     const int i = only[k];  // a sphere not listed (asleep) was emptied outside the hull's zone
-    s.count[i] = 0;
-    s.force[i] = Vec3{};
-    s.moment[i] = Vec3{};
+    s.count[i] = 0;         // force, moment, tri and fn are read only where it is 1
     const double r = P.radius[i];
     const Vec3 q = transpose_times(R, P.pos[i] - pose.position);  // ship frame
     if (q.x < H.lo.x - r || q.x > H.hi.x + r || q.y < H.lo.y - r || q.y > H.hi.y + r ||
         q.z < H.lo.z - r || q.z > H.hi.z + r)
       continue;
-    // Candidate triangles from the grid cells the sphere's box overlaps. A triangle is listed
-    // in every cell its box overlaps, so it is taken only in the cell that holds the lower
-    // corner of the overlap of its box and the sphere's: each candidate once, with no list to
-    // fill and no cap (a cap silently dropped contacts on finely meshed hulls, issue 17).
-    int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = hull_cell(H, q[a] - r, a);
-      hi[a] = hull_cell(H, q[a] + r, a);
-    }
+    // The closest point of the surface within r: the nearest triangle's, ties to the lowest
+    // index (the triangles sharing an edge or vertex all find the same point). The candidates
+    // are the triangles whose box overlaps the sphere's; each is probed, and the nearest kept.
     const double r2 = r * r;
     const Vec3 slo = q - Vec3{r, r, r}, shi = q + Vec3{r, r, r};
-    // The closest point of the surface: the nearest triangle's, ties to the lowest index
-    // (the triangles sharing an edge or vertex all find the same point).
     Probe best{Feature::kFace, {}, r2};
     int best_t = -1;
-    for (int x = lo[0]; x <= hi[0]; ++x)
-      for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int z = lo[2]; z <= hi[2]; ++z) {
-          const int cell = (x * H.dims[1] + y) * H.dims[2] + z;
-          for (int e = H.cell_start[cell]; e < H.cell_start[cell + 1]; ++e) {
-            const int t = H.cell_tris[e];
-            const Vec3 &tlo = H.tri_lo[t], &thi = H.tri_hi[t];
-            if (tlo.x > shi.x || tlo.y > shi.y || tlo.z > shi.z || thi.x < slo.x || thi.y < slo.y ||
-                thi.z < slo.z)
-              continue;  // the boxes do not overlap
-            if (hull_cell(H, std::max(tlo.x, slo.x), 0) != x ||
-                hull_cell(H, std::max(tlo.y, slo.y), 1) != y ||
-                hull_cell(H, std::max(tlo.z, slo.z), 2) != z)
-              continue;  // taken in another cell
-            const Probe pr = probe(H, t, q);
-            if (pr.dist2 < best.dist2 || (pr.dist2 == best.dist2 && best_t >= 0 && t < best_t))
-              best = pr, best_t = t;
+    auto candidate = [&](int t) {  // true when t's box overlaps the sphere's
+      const Vec3 &tlo = H.tri_lo[t], &thi = H.tri_hi[t];
+      return !(tlo.x > shi.x || tlo.y > shi.y || tlo.z > shi.z || thi.x < slo.x || thi.y < slo.y ||
+               thi.z < slo.z);
+    };
+    auto keep_nearest = [&](int t, const Probe& pr) {
+      if (pr.dist2 < best.dist2 || (pr.dist2 == best.dist2 && best_t >= 0 && t < best_t))
+        best = pr, best_t = t;
+    };
+    // The grid cells the box of half-width `reach` about q overlaps, and in them every triangle
+    // whose box overlaps that box, each once: a triangle is listed in every cell its box
+    // overlaps, so it is taken only in the cell that holds the lower corner of the overlap of
+    // its box and the search's. No list to fill and no cap (a cap silently dropped contacts on
+    // finely meshed hulls, issue 17). Every triangle nearer than `reach` is among them.
+    auto search_grid = [&](double reach, auto&& visit) {
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = hull_cell(H, q[a] - reach, a);
+        hi[a] = hull_cell(H, q[a] + reach, a);
+      }
+      const Vec3 blo = q - Vec3{reach, reach, reach}, bhi = q + Vec3{reach, reach, reach};
+      for (int x = lo[0]; x <= hi[0]; ++x)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+          for (int z = lo[2]; z <= hi[2]; ++z) {
+            const int cell = (x * H.dims[1] + y) * H.dims[2] + z;
+            for (int e = H.cell_start[cell]; e < H.cell_start[cell + 1]; ++e) {
+              const int t = H.cell_tris[e];
+              const Vec3 &tlo = H.tri_lo[t], &thi = H.tri_hi[t];
+              if (tlo.x > bhi.x || tlo.y > bhi.y || tlo.z > bhi.z || thi.x < blo.x ||
+                  thi.y < blo.y || thi.z < blo.z)
+                continue;  // the boxes do not overlap
+              if (hull_cell(H, std::max(tlo.x, blo.x), 0) != x ||
+                  hull_cell(H, std::max(tlo.y, blo.y), 1) != y ||
+                  hull_cell(H, std::max(tlo.z, blo.z), 2) != z)
+                continue;  // taken in another cell
+              visit(t);
+            }
           }
+    };
+    // The skin (hull_contact.h), less 1 um for the rounding of the distances (1e-13 m here).
+    const double skin = 0.25 * r, margin = 1e-6;
+    const uint8_t listed = s.near_count[i];
+    const bool within =
+        listed != kHullNoList && norm2(q - s.searched_at[i]) < (skin - margin) * (skin - margin);
+    int32_t* near = s.near.data() + static_cast<size_t>(i) * kHullNear;
+    if (within && listed != kHullOverflow) {
+      for (int k2 = 0; k2 < listed; ++k2) {  // the listed triangles, as the grid would give them
+        const int t = near[k2];
+        if (candidate(t)) keep_nearest(t, probe(H, t, q));
+      }
+    } else if (within) {  // too many near: the grid within r, every step
+      ++searched;
+      search_grid(r, [&](int t) { keep_nearest(t, probe(H, t, q)); });
+    } else {  // list the triangles within the reach
+      ++searched;
+      const double reach = r + skin;
+      int found = 0;
+      search_grid(reach, [&](int t) {
+        const Probe pr = probe(H, t, q);
+        if (pr.dist2 < reach * reach) {
+          if (found < kHullNear) near[found] = t;
+          ++found;
         }
+        if (candidate(t)) keep_nearest(t, pr);
+      });
+      s.near_count[i] = found <= kHullNear ? static_cast<uint8_t>(found) : kHullOverflow;
+      s.searched_at[i] = q;
+    }
     if (best_t < 0) continue;  // nothing within r
     // Signed distance and outward contact normal (hull to sphere), ship frame.
     const Vec3 pn = pseudonormal(H, best_t, best.feature);
@@ -361,7 +412,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     P.torque[i] += cross(nw * -r, ft);
     s.force[i] = -f;
   }
-  return {work, dissipated, elastic, particle_work, crushing};
+  return {work, dissipated, elastic, particle_work, crushing, searched};
 }
 
 }  // namespace icedem

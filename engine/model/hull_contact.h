@@ -82,12 +82,34 @@ bool inside_hull(const HullGeometry& H, const ShipPose& pose, const Vec3& q);
 // and the bonds that touch them; the rest keep their order. Returns how many were removed.
 int remove_particles_in_hull(Particles& P, Bonds& B, const HullGeometry& H, const ShipPose& pose);
 
+// The skin: each sphere's list of the hull's triangles near it, as a neighbour list is for
+// the pairs. A search of the grid with the reach r + skin (skin = r / 4) lists every triangle
+// nearer than the reach to the sphere's centre q0 (in the ship's frame, where the surface is
+// fixed). While the centre q stays within the skin of q0, every triangle nearer than r to q
+// was nearer than the reach to q0, so it is on the list: the step then probes the listed
+// triangles only, and a sphere with an empty list none. The closest point, its triangle and
+// the force are those of a search of every sphere at every step, bit for bit (tests): the same
+// candidates are probed, less some farther than r, which cannot be the nearest within r. A
+// sphere with more than kHullNear triangles within the reach (near a vertex of many thin
+// triangles) is searched within r at every step, as before the skin, until it has moved the
+// skin.
+constexpr int kHullNear = 8;
+constexpr uint8_t kHullNoList = 255;    // near_count: not searched yet, or renumbered
+constexpr uint8_t kHullOverflow = 254;  // near_count: more than kHullNear triangles near
+// force, moment, tri and fn hold the step's contact where count is 1, and stale values
+// elsewhere (they are not cleared: most spheres do not touch).
 struct HullContactScratch {
-  std::vector<Vec3> force;     // on the hull from each particle, world (N)    n
-  std::vector<Vec3> moment;    // moment of that force about the ship origin, world (N m) n
-  std::vector<uint8_t> count;  // 1 if the particle touches the hull, else 0   n
-  std::vector<int32_t> tri;    // triangle holding the contact point           n
-  std::vector<float> fn;       // normal force of the contact (N)              n
+  std::vector<Vec3> force;          // on the hull from each particle, world (N)    n
+  std::vector<Vec3> moment;         // moment of that force about the ship origin, world (N m) n
+  std::vector<uint8_t> count;       // 1 if the particle touches the hull, else 0   n
+  std::vector<int32_t> tri;         // triangle holding the contact point           n
+  std::vector<float> fn;            // normal force of the contact (N)              n
+  std::vector<Vec3> searched_at;    // ship-frame centre at the last search of the grid (m) n
+  std::vector<uint8_t> near_count;  // triangles listed, or kHullNoList / kHullOverflow  n
+  std::vector<int32_t> near;        // the listed triangles, kHullNear a sphere     kHullNear n
+
+  // Sizes every array to n spheres, no contact, nothing proved: each is searched next step.
+  void reset(int n);
 };
 
 struct HullStepResult {
@@ -96,13 +118,16 @@ struct HullStepResult {
   double elastic = 0;        // J stored in wall springs
   double particle_work = 0;  // J this step: work of the contact forces on the spheres
   double crushing = 0;       // J crushed off the spheres this step (part of `dissipated`)
+  int searched = 0;          // spheres whose nearby triangles were searched in the grid
 };
 
 // Adds hull contact forces to P.force / P.torque and records each particle's load on the
 // hull in `s`. Thread-parallel over particles; each thread writes only its particles.
 // `only`: the spheres to look at (every one by default; with sleeping ice the awake ones).
 // The others lie outside the hull's zone (sim/sleep.h), so none touches the hull, and their
-// entries of `s` stay empty.
+// counts in `s` stay 0. `s` holds the skin's record of each sphere by index: reset it
+// (HullContactScratch::reset) whenever the spheres are added, removed, renumbered or resized,
+// or the hull's mesh changes. A sphere moved by any distance between calls needs no reset.
 HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const ShipPose& pose,
                                    const WallParams& wp, bool clamp_normal, double dt,
                                    HullContactScratch& s, SphereSet only = {});

@@ -47,9 +47,10 @@ double bytes_per_particle(const Params& p) {
   // PairList: start, incidence.start (i32), pos_at_build (Vec3); CellGrid: cell_of, count,
   // cell_items (i32) and cell_start (~ one cell per particle, i32).
   b += 2 * kI + kV + 4 * kI;
-  // HullContactScratch: force, yaw, count, tri and fn of its one contact; the step's list of
-  // contacts for the pressure-area patches (tri i32, fn double).
-  if (p.ship.enabled) b += kV + kD + kU8 + kI + kF + kI + kD;
+  // HullContactScratch: force, moment, count, tri and fn of its one contact, the skin's search
+  // point and list of near triangles; the step's list of contacts for the pressure-area
+  // patches (tri i32, fn double).
+  if (p.ship.enabled) b += kV + kV + kU8 + kI + kF + kV + kU8 + kHullNear * kI + kI + kD;
   if (p.ship.enabled && p.wall.crushing_strength > 0) b += kD;  // Particles::crushed
   // The moving window: Particles::tile (i32), and the period's own copy of each sphere (IceTile:
   // pos, u, radius, mass, inertia, volume, cell_height, side) counted per sphere of the cover.

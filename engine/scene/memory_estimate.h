@@ -9,7 +9,7 @@
 //
 // Bytes per item (64-bit build; measured with sizeof from the structs, see the .cpp):
 //   particle state (Particles)                           197 B
-//   hull scratch and pressure-area contact list (ship)   53 B
+//   hull scratch, its skin, pressure-area contact list (ship) 126 B
 //   crushed depth (ship, wall.crushing_strength > 0)      8 B
 //   moving window (ship, window.enabled)                  77 B, and 21 B per bond of the period
 //   sleeping ice (ship enabled, run.sleep)                 25 B, and 8.14 B per bond

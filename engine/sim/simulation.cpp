@@ -407,11 +407,7 @@ void Simulation::Impl::compute_forces() {
 void Simulation::Impl::resize_per_sphere() {
   const int n = P.size();
   if (use_hull) {
-    hs.force.assign(n, {});
-    hs.moment.assign(n, {});
-    hs.count.assign(n, 0);
-    hs.tri.assign(n, 0);
-    hs.fn.assign(n, 0);
+    hs.reset(n);
     contact_tri.assign(n, 0);
     contact_fn.assign(n, 0);
     ice_labels.reserve(n);
