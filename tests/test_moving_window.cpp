@@ -253,6 +253,42 @@ TEST(MovingWindow, CoverFollowsTheHullNotTheDistanceAndReachesTheWholeHullStage)
   fs::remove_all(d);
 }
 
+// A free hull (ship.motion = "free"): the window follows the body's own pose, not a
+// prescribed path. 20 kN drives the 10 m icebreaker from 3 m/s through the same window for
+// 6 s (4.5 s under the sanitizers), past the window's filling: the cover stays the window's
+// size, the ship keeps going, and the books close as for the prescribed hull.
+TEST(MovingWindow, AFreeHullUnderThrustIsFollowedByTheWindowWithItsBooksClosed) {
+  const auto d = temp_dir("window-free");
+  const std::string scene = window_run() +
+                            " --set ship.motion=free --set ship.thrust=20000 --set run.duration=" +
+                            std::string(short_runs() ? "4.5" : "6");
+  ASSERT_EQ(icedem("run " + scene + " --threads 1 --out " + d.string(), (d / "log").string()), 0)
+      << slurp(d / "log");
+  const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(j["ship_motion"], "free");
+  EXPECT_GT(j["window"]["shifts"].get<int>(), 10) << j["window"].dump();
+  EXPECT_GT(j["window"]["spheres_removed"].get<double>(), 0.0);
+  const Csv f = read_csv(d / "forces.csv");
+  ASSERT_TRUE(f.finite) << f.first_bad;
+  const size_t is = f.col("spheres"), ix = f.col("stem_travel"), iv = f.col("ship_speed");
+  const double per_metre = f.rows.front()[is] / 6.0, waterline = 10.0;
+  ASSERT_GT(f.rows.back()[ix], waterline + 1 + 1 + 4) << "too short a run to see the window full";
+  double full_lo = INFINITY, full_hi = 0;
+  for (const auto& r : f.rows) {
+    EXPECT_GT(r[iv], 0.0) << "the free hull stopped or went astern at t = " << r[0];
+    if (r[ix] >= waterline + 1 + 1)
+      full_lo = std::min(full_lo, r[is]), full_hi = std::max(full_hi, r[is]);
+  }
+  EXPECT_LE(full_hi - full_lo, 2 * per_metre) << "the cover's size follows the distance";
+  const Csv e = read_csv(d / "energy.csv");
+  const size_t iw = e.col("hull_work"), ie = e.col("balance_error");
+  double drift = 0;
+  for (const auto& r : e.rows) drift = std::max(drift, std::abs(r[ie] - e.rows.front()[ie]));
+  EXPECT_LT(drift, 0.01 * e.rows.back()[iw]) << "balance drift J";
+  EXPECT_TRUE(j["energy_watch"]["events"].empty()) << j["energy_watch"].dump();
+  fs::remove_all(d);
+}
+
 TEST(MovingWindow, StoppedAndResumedRunAcrossShiftsIsBitIdentical) {
   const auto d = temp_dir("window-resume");
   const std::string scene = window_run() + " --set run.duration=3";
