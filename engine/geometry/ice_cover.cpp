@@ -10,7 +10,7 @@
 namespace icedem {
 
 Bonds make_bonds(const Particles& P, const std::vector<std::pair<int, int>>& pairs,
-                 const BondParams& bp) {
+                 const BondParams& bp, double period_x) {
   Bonds B;
   B.resize(static_cast<int>(pairs.size()));
   for (size_t b = 0; b < pairs.size(); ++b) {
@@ -18,7 +18,9 @@ Bonds make_bonds(const Particles& P, const std::vector<std::pair<int, int>>& pai
               j = std::max(pairs[b].first, pairs[b].second);
     B.i[b] = i;
     B.j[b] = j;
-    B.length0[b] = norm(P.pos[j] - P.pos[i]);
+    Vec3 d = P.pos[j] - P.pos[i];
+    if (period_x > 0) d.x -= period_x * std::round(d.x / period_x);  // the nearest image
+    B.length0[b] = norm(d);
     B.radius[b] = bp.radius_ratio * std::min(P.radius[i], P.radius[j]);
     B.kn[b] = bp.modulus / B.length0[b];
     B.ks[b] = bp.shear_ratio * B.kn[b];
@@ -135,17 +137,8 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B, IceTile* tile)
     if (!T.wraps[t]) inside.push_back(pairs[t]), inside_pair.push_back(static_cast<uint32_t>(t));
   }
   // The pairs' creation parameters, a wrapping pair's length taken across the period's end.
-  T.creation = make_bonds(P, pairs, p.bond);
-  for (int t = 0; t < ntb; ++t) {
-    if (T.wraps[t]) {
-      Vec3 d = P.pos[T.bj[t]] - P.pos[T.bi[t]];
-      d.x -= T.period * std::round(d.x / T.period);
-      T.creation.length0[t] = norm(d);
-      T.creation.kn[t] = p.bond.modulus / T.creation.length0[t];
-      T.creation.ks[t] = p.bond.shear_ratio * T.creation.kn[t];
-    }
-    longest = std::max(longest, T.creation.length0[t]);
-  }
+  T.creation = make_bonds(P, pairs, p.bond, T.period);
+  for (int t = 0; t < ntb; ++t) longest = std::max(longest, T.creation.length0[t]);
   double dmax = 0;
   for (double r : P.radius) dmax = std::max(dmax, 2 * r);
   T.reach = std::max(longest, dmax) + dmax;

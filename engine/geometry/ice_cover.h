@@ -64,9 +64,11 @@ IceCover build_ice_cover(const Params& params, Particles& particles, Bonds& bond
                          IceTile* tile = nullptr);
 
 // Parallel bonds between the given particle pairs, with the geometry and stiffness of
-// build_ice_cover's bonds (bond radius lambda min(ri, rj), k_n = E_b / L0).
+// build_ice_cover's bonds (bond radius lambda min(ri, rj), k_n = E_b / L0). With period_x > 0
+// (m) the packing is periodic along x, and a pair's length is taken to the nearest image, as
+// for a pair that wraps across the period's ends.
 Bonds make_bonds(const Particles& particles, const std::vector<std::pair<int, int>>& pairs,
-                 const BondParams& bp);
+                 const BondParams& bp, double period_x = 0);
 
 // Sets radius, mass and moment of inertia of particle k for density rho (kg/m^3).
 void set_sphere(Particles& particles, int k, const Vec3& position, double radius, double density);
