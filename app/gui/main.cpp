@@ -243,6 +243,7 @@ int main(int argc, char** argv) {
   gui::History hist;
   bool have_snap = false, cam_set = false;
   render::Camera cam;
+  Vec3 last_ship{};  // the ship's position (m) in the last snapshot drawn, for following it
   const auto scenes = list_scenes(fs::path(scene_path).parent_path().string());
   std::map<std::string, double> edits;  // knob values being edited
   int edits_generation = -1;
@@ -314,7 +315,13 @@ int main(int argc, char** argv) {
       window->framebuffer_size(&fw, &fh);
       render::named_view(view_name, render::scene_bounds(v), double(fw) / std::max(1, fh), &cam);
       cam_set = true;
+    } else if (have_snap && (view_name == "bow" || view_name == "under" ||
+                             (st.loaded && st.params.window.enabled))) {
+      // Follow the ship as `icedem render` does: the bow views always, every view when the
+      // cover moves with it (window.enabled), so the ice being broken stays in the picture.
+      cam.target += v.ship_position - last_ship;
     }
+    if (have_snap) last_ship = v.ship_position;
     if (st.loaded && edits_generation != hist.generation) {
       edits.clear();
       for (const Knob& k : kKnobs) edits[k.key] = key_number(st.params, k.key);

@@ -260,5 +260,36 @@ TEST(Gui, ADivergedRunStopsAndItsBannerSaysWhy) {
   EXPECT_LT(red[0], 500) << "the control run has the banner's red already";
 }
 
+// The camera follows the ship when the cover moves with it (window.enabled), as `icedem render`
+// does: between two paused moments the top view's target moves along x by the ship's travel,
+// v (t2 - t1) for the prescribed 3 m/s, and without the window it stays. "advance S" runs S
+// simulated seconds and waits for them, so each paused line's snapshot is the status's time.
+// Tolerance: the log's 5 decimals of the target and 6 of the time, 1e-4 m.
+TEST(Gui, CameraFollowsTheShipWhenTheCoverMovesWithIt) {
+  std::string out;
+  if (test::run("command -v xvfb-run", &out) != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path gui = fs::path(ICEDEM_BINARY).parent_path() / "gui" / "icedem-gui";
+  if (!fs::exists(gui)) GTEST_SKIP() << gui << " is not built";
+  const std::string scene = std::string(ICEDEM_SOURCE_DIR) +
+                            "/tests/scenes/tiny-ship.toml --set ice.length=6"
+                            " --set ice.particle_diameter=0.4 --set ship.speed=3"
+                            " --set window.ahead=7 --set window.astern=1 --set window.strip=1";
+  for (const bool window : {true, false}) {
+    SCOPED_TRACE(window ? "window" : "no window");
+    const std::string script = "pause; advance 0.2; wait 3; advance 1; wait 3";
+    const int rc = test::run(kXvfb + gui.string() + " " + scene +
+                                 " --set window.enabled=" + (window ? "true" : "false") +
+                                 " --size 320x240 --view top --threads 1 --script '" + script + "'",
+                             &out);
+    ASSERT_EQ(rc, 0) << out;
+    const std::string a = script_line(out, 3), b = script_line(out, 5);
+    ASSERT_FALSE(a.empty() || b.empty()) << out;
+    const double t1 = number_after(a, "t = "), t2 = number_after(b, "t = ");
+    const double x1 = number_after(a, "target ("), x2 = number_after(b, "target (");
+    ASSERT_GT(t2 - t1, 0.5) << a << "\n" << b;
+    EXPECT_NEAR(x2 - x1, window ? 3 * (t2 - t1) : 0.0, 1e-4) << a << "\n" << b;
+  }
+}
+
 }  // namespace
 }  // namespace icedem::render
