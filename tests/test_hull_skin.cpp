@@ -23,13 +23,19 @@
 #include "geometry/ice_cover.h"
 #include "geometry/mesh.h"
 #include "model/hull_contact.h"
+#include "run_helpers.h"
 
 using namespace icedem;
 
 namespace {
 
 constexpr double kR = 0.4, kRho = 970, kDt = 2e-3;  // m, kg/m^3, s
-constexpr int kSpheres = 600, kSteps = 400;
+constexpr int kSpheres = 600;
+// Steps of the moving pass: 400, 150 under the sanitizers (ICEDEM_TEST_SHORT), enough for the
+// near spheres to move the skin (r/4 = 0.1 m at 1-6 mm a step) and be listed again.
+int steps() {
+  return test::short_runs() ? 150 : 400;
+}
 
 // Exact equality of two arrays of trivially copyable values (0.0 == -0.0 would hide a sign).
 template <class T>
@@ -104,7 +110,7 @@ void run(double crushing_strength, const char* what) {
   WallParams wp;
   wp.crushing_strength = crushing_strength;
   const Search kind[3] = {Search::kSkin, Search::kEveryStepWide, Search::kEveryStepWithinR};
-  for (int k = 0; k < kSteps; ++k) {
+  for (int k = 0; k < steps(); ++k) {
     const ShipPose sp = pose_at(k);
     HullStepResult r[3];
     for (int m = 0; m < 3; ++m) {
@@ -148,7 +154,7 @@ void run(double crushing_strength, const char* what) {
     }
   }
   // The pass exercised contact: about a third of the near spheres touch at a time.
-  EXPECT_GT(p.v[0].contacts, 50LL * kSteps) << what;
+  EXPECT_GT(p.v[0].contacts, 50LL * steps()) << what;
   if (crushing_strength > 0) {
     double crushed = 0;
     for (double c : p.v[0].P.crushed) crushed += c;
