@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""The 5-knot series on the window as the README's table (issue 14 item 4).
+
+Reads the sweep's ensemble.csv (SWEEP_DIR: its points, three seeds each) and the h = 0.8 m
+realisations' run folders (RUN_DIR...: each forces.csv over the whole-hull stage to 80 s, as
+doc/results/whole-hull-window-5kn/ensemble.py takes them), and prints one row per thickness:
+the ensemble mean with its 95 % interval (Student's t, n - 1 degrees of freedom), DEM/Lindqvist
+and DEM/Riska with theirs, the split by hull region and by ice state, and each split part
+against Lindqvist's own: the bow against his crushing-and-bending term, the sides, bottom and
+stern against his submersion term. Then the straight line over the points' means.
+
+  python3 doc/results/matrix-window-5kn/table.py SWEEP_DIR LINDQVIST_08_CSV RUN_DIR...
+
+LINDQVIST_08_CSV: a sweep.csv holding the h = 0.8 m row's lindqvist_* and riska_N columns (a
+0.1 s sweep of the same scene at ice.thickness=0.8 gives one).
+"""
+import csv
+import json
+import statistics
+import sys
+
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571}
+PARTS = ["bow", "sides", "bottom", "stern", "level", "broken"]
+
+
+def run_means(run, t_end=80.0):
+    t0 = json.load(open(f"{run}/summary.json"))["stages"]["whole_hull"][0]
+    rows = [r for r in csv.DictReader(open(f"{run}/forces.csv")) if t0 <= float(r["t"]) <= t_end]
+    return {c: sum(float(r["resistance" + ("_" + c if c else "")]) for r in rows) / len(rows)
+            for c in [""] + PARTS}
+
+
+def main():
+    sweep, ref08 = sys.argv[1], sys.argv[2]
+    points = []
+    ref = next(csv.DictReader(open(ref08)))
+    means = [run_means(r) for r in sys.argv[3:]]
+    n = len(means)
+    tot = [m[""] for m in means]
+    half = T95[n - 1] * statistics.stdev(tot) / n ** 0.5
+    points.append(dict(h=0.8, n=n, mean=statistics.mean(tot), ci=half,
+                       lindqvist=float(ref["lindqvist_N"]), riska=float(ref["riska_N"]),
+                       cb=float(ref["lindqvist_crush_bend_N"]), sub=float(ref["lindqvist_submersion_N"]),
+                       **{p: statistics.mean(m[p] for m in means) for p in PARTS}))
+    for r in csv.DictReader(open(f"{sweep}/ensemble.csv")):
+        if not r["mean_resistance_N"]:
+            continue
+        points.append(dict(h=float(r["ice.thickness"]), n=int(r["complete"]),
+                           mean=float(r["mean_resistance_N"]), ci=float(r["ci95_N"]),
+                           lindqvist=float(r["lindqvist_N"]), riska=float(r["riska_N"]),
+                           cb=float(r["lindqvist_crush_bend_N"]), sub=float(r["lindqvist_submersion_N"]),
+                           **{p: float(r[f"dem_{p}_N"]) for p in PARTS}))
+    points.sort(key=lambda p: p["h"])
+    print("| h (m) | seeds | R (kN), 95 % | DEM/Lindqvist | DEM/Riska | bow / sides / bottom | level / broken "
+          "| bow / L. crush+bend | sides+bottom+stern / L. submersion |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for p in points:
+        k = 1e3
+        rest = p["sides"] + p["bottom"] + p["stern"]
+        print(f"| {p['h']:.1f} | {p['n']} | {p['mean'] / k:.1f} +- {p['ci'] / k:.1f} "
+              f"| {p['mean'] / p['lindqvist']:.3f} +- {p['ci'] / p['lindqvist']:.3f} "
+              f"| {p['mean'] / p['riska']:.3f} +- {p['ci'] / p['riska']:.3f} "
+              f"| {p['bow'] / k:.1f} / {p['sides'] / k:.1f} / {p['bottom'] / k:.1f} "
+              f"| {p['level'] / k:.1f} / {p['broken'] / k:.1f} "
+              f"| {p['bow'] / k:.1f} / {p['cb'] / k:.1f} = {p['bow'] / p['cb']:.3f} "
+              f"| {rest / k:.1f} / {p['sub'] / k:.1f} = {rest / p['sub']:.3f} |")
+    # The straight line over the means, unweighted, and the reduced chi^2 with the intervals'
+    # standard errors (ci / t), which the 0.8 m point's jam dominates.
+    hs = [p["h"] for p in points]
+    ys = [p["mean"] / 1e3 for p in points]
+    hb, yb = statistics.mean(hs), statistics.mean(ys)
+    sxx = sum((h - hb) ** 2 for h in hs)
+    slope = sum((h - hb) * (y - yb) for h, y in zip(hs, ys)) / sxx
+    icpt = yb - slope * hb
+    ss_res = sum((y - icpt - slope * h) ** 2 for h, y in zip(hs, ys))
+    ss_tot = sum((y - yb) ** 2 for y in ys)
+    se = [p["ci"] / 1e3 / T95[p["n"] - 1] for p in points]
+    chi2 = sum(((y - icpt - slope * h) / s) ** 2 for h, y, s in zip(hs, ys, se)) / (len(hs) - 2)
+    print(f"\nline: R = {icpt:.1f} + {slope:.1f} h kN (h in m), R^2 = {1 - ss_res / ss_tot:.4f}, "
+          f"reduced chi^2 = {chi2:.2f} over {len(hs)} points")
+
+
+if __name__ == "__main__":
+    main()
