@@ -40,7 +40,8 @@ int steps() {
 // Exact equality of two arrays of trivially copyable values (0.0 == -0.0 would hide a sign).
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;

@@ -255,13 +255,13 @@ TEST(MovingWindow, CoverFollowsTheHullNotTheDistanceAndReachesTheWholeHullStage)
 
 // A free hull (ship.motion = "free"): the window follows the body's own pose, not a
 // prescribed path. 20 kN drives the 10 m icebreaker from 3 m/s through the same window for
-// 6 s (4.5 s under the sanitizers), past the window's filling: the cover stays the window's
-// size, the ship keeps going, and the books close as for the prescribed hull.
+// 6 s, past the window's filling (also under the sanitizers: 4.5 s was too short for it): the
+// cover stays the window's size, the ship keeps going, and the books close as for the
+// prescribed hull.
 TEST(MovingWindow, AFreeHullUnderThrustIsFollowedByTheWindowWithItsBooksClosed) {
   const auto d = temp_dir("window-free");
-  const std::string scene = window_run() +
-                            " --set ship.motion=free --set ship.thrust=20000 --set run.duration=" +
-                            std::string(short_runs() ? "4.5" : "6");
+  const std::string scene =
+      window_run() + " --set ship.motion=free --set ship.thrust=20000 --set run.duration=6";
   ASSERT_EQ(icedem("run " + scene + " --threads 1 --out " + d.string(), (d / "log").string()), 0)
       << slurp(d / "log");
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
