@@ -278,11 +278,12 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     const Vec3 slo = q - Vec3{r, r, r}, shi = q + Vec3{r, r, r};
     Probe best{Feature::kFace, {}, r2};
     int best_t = -1;
-    auto candidate = [&](int t) {  // true when t's box overlaps the sphere's
+    auto overlaps = [&](int t, const Vec3& blo, const Vec3& bhi) {  // t's box and [blo, bhi]
       const Vec3 &tlo = H.tri_lo[t], &thi = H.tri_hi[t];
-      return !(tlo.x > shi.x || tlo.y > shi.y || tlo.z > shi.z || thi.x < slo.x || thi.y < slo.y ||
-               thi.z < slo.z);
+      return !(tlo.x > bhi.x || tlo.y > bhi.y || tlo.z > bhi.z || thi.x < blo.x || thi.y < blo.y ||
+               thi.z < blo.z);
     };
+    auto candidate = [&](int t) { return overlaps(t, slo, shi); };  // the sphere's box
     auto keep_nearest = [&](int t, const Probe& pr) {
       if (pr.dist2 < best.dist2 || (pr.dist2 == best.dist2 && best_t >= 0 && t < best_t))
         best = pr, best_t = t;
@@ -305,10 +306,8 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
             const int cell = (x * H.dims[1] + y) * H.dims[2] + z;
             for (int e = H.cell_start[cell]; e < H.cell_start[cell + 1]; ++e) {
               const int t = H.cell_tris[e];
-              const Vec3 &tlo = H.tri_lo[t], &thi = H.tri_hi[t];
-              if (tlo.x > bhi.x || tlo.y > bhi.y || tlo.z > bhi.z || thi.x < blo.x ||
-                  thi.y < blo.y || thi.z < blo.z)
-                continue;  // the boxes do not overlap
+              if (!overlaps(t, blo, bhi)) continue;
+              const Vec3& tlo = H.tri_lo[t];
               if (hull_cell(H, std::max(tlo.x, blo.x), 0) != x ||
                   hull_cell(H, std::max(tlo.y, blo.y), 1) != y ||
                   hull_cell(H, std::max(tlo.z, blo.z), 2) != z)

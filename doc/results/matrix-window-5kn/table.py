@@ -65,7 +65,7 @@ def main():
               f"| {p['bow'] / k:.1f} / {p['cb'] / k:.1f} = {p['bow'] / p['cb']:.3f} "
               f"| {rest / k:.1f} / {p['sub'] / k:.1f} = {rest / p['sub']:.3f} |")
     # The straight line over the means, unweighted, and the reduced chi^2 with the intervals'
-    # standard errors (ci / t), which the 0.8 m point's jam dominates.
+    # standard errors (ci / t): the jam pulls the line off the tight 0.9-1.1 m points.
     hs = [p["h"] for p in points]
     ys = [p["mean"] / 1e3 for p in points]
     hb, yb = statistics.mean(hs), statistics.mean(ys)
