@@ -153,6 +153,18 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
     EXPECT_NEAR(ev.time, dmax / v, 2 * dt);
     EXPECT_NEAR(ev.position.x, 0.5 * (kL0 + dmax), 1e-5);  // bond centre at the break
     EXPECT_EQ(sim->bonds_broken(), 1);
+    // Where the work went (sim/energy.h Loss): with no damping, all of it to fracture, the
+    // area under the law to the break, 1/2 F_peak delta_max. The books sum the damage
+    // increments by the trapezoid, exact on each step's straight piece; what is left is the
+    // break's step, an opening of v dt against delta_max: 3e-4 of it (softening 1).
+    const Energy en = sim->energy();
+    const double area = 0.5 * Fpeak * dmax;
+    EXPECT_NEAR(en.dissipated_by[static_cast<int>(Loss::kBondFracture)], area, 1e-3 * area)
+        << "softening " << softening;
+    EXPECT_EQ(en.dissipated_by[static_cast<int>(Loss::kBondDamping)], 0.0);
+    EXPECT_EQ(en.dissipated, en.dissipated_by[static_cast<int>(Loss::kBondFracture)]);
+    std::printf("  softening %.1f: fracture energy %.4f J (1/2 F_peak delta_max = %.4f J)\n",
+                softening, en.dissipated_by[static_cast<int>(Loss::kBondFracture)], area);
     std::printf(
         "  softening %.1f: peak %.1f N (sigma_c A = %.1f N) at delta_t = %.4f mm; break at %.4f mm "
         "(delta_max = %.4f mm), t = %.4f s; max force error %.2e N\n",

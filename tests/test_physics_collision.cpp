@@ -67,6 +67,9 @@ struct Collision {
   double duration = 0;     // s, from first touch to separation
   double limit = 0;        // s, the engine's stated stable step
   bool separated = false;
+  double kinetic_lost = 0;   // J, the kinetic energy before less after
+  double contacts_loss = 0;  // J, what the books put to the contacts (sim/energy.h Loss)
+  double other_loss = 0;     // J, what they put anywhere else
 };
 
 // Runs one head-on collision of spheres of radii r1, r2 with relative speed v0.
@@ -113,6 +116,10 @@ Collision collide(double e, double dt, bool clamp, double r1 = 0.15, double r2 =
   const Vec3 n = (q.pos[1] - q.pos[0]) / norm(q.pos[1] - q.pos[0]);
   const double v_after = dot(q.vel[1] - q.vel[0], n);  // > 0: separating
   c.restitution = v_after / v0;
+  c.kinetic_lost = 0.5 * (m1 * m2 / (m1 + m2)) * v0 * v0 - sim.energy().kinetic;
+  const Energy en = sim.energy();
+  c.contacts_loss = en.dissipated_by[static_cast<int>(Loss::kContacts)];
+  c.other_loss = en.dissipated - c.contacts_loss;
   return c;
 }
 
@@ -203,6 +210,29 @@ TEST(PhysicsCollision, HeadOnRestitutionAndDurationMatchLinearSpringDashpot) {
     // twofold; a floor of 2e-4 relative covers round-off and the phase sampling).
     EXPECT_LE(worst_e[1], std::max(worst_e[0], 2e-4)) << "e = " << e;
     EXPECT_LE(worst_t[1], std::max(worst_t[0], 2e-4)) << "e = " << e;
+  }
+}
+
+// The books of the collision (sim/energy.h): what the damper took is the kinetic energy the
+// pair lost, and it is booked to the contacts and to nothing else. The books take the damping
+// force's power at the half-step velocity; like the restitution (above), that is exact as
+// dt -> 0 with an error of order omega0 dt: within the same 1 %, and shrinking as the step
+// is halved.
+TEST(PhysicsCollision, DampingLossIsBookedToContactsAsTheKineticEnergyLost) {
+  const OneThread one;
+  for (double e : {0.1, 0.4, 0.9}) {
+    double err[2] = {0, 0};
+    int k = 0;
+    for (double dt : {2e-6, 1e-6}) {
+      const Collision c = collide(e, dt, false);
+      ASSERT_TRUE(c.separated) << "e = " << e;
+      EXPECT_NEAR(c.contacts_loss, c.kinetic_lost, 0.01 * c.kinetic_lost) << "e = " << e;
+      EXPECT_EQ(c.other_loss, 0.0) << "e = " << e;
+      err[k++] = std::abs(c.contacts_loss / c.kinetic_lost - 1);
+      std::printf("  e = %.1f dt = %.0e s: booked to contacts %.6f J, kinetic energy lost %.6f J\n",
+                  e, dt, c.contacts_loss, c.kinetic_lost);
+    }
+    EXPECT_LT(err[1], 0.75 * err[0]) << "e = " << e << ": the error must shrink with the step";
   }
 }
 

@@ -150,14 +150,14 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
   const double inv_sigma = bp.strength > 0 ? 1.0 / bp.strength : INFINITY;
   const double inv_tau = bp.shear_strength > 0 ? 1.0 / bp.shear_strength : INFINITY;
   const BondType* types = B.types.data();
-  double dissipated = 0, work = 0, stored = 0;
+  double dissipated = 0, work = 0, stored = 0, fracture = 0;
   int broke = 0;
   // A cover of equal spheres has one bond type: its constants then fill the lanes once.
   const bool one_type = B.types.size() == 1;
   const uint8_t* asleep = rest ? rest->asleep : nullptr;
   const uint8_t* run_rests = rest ? rest->run_rests : nullptr;
   const double* run_energy = rest ? rest->run_energy : nullptr;
-#pragma omp parallel reduction(+ : dissipated, work, stored, broke)
+#pragma omp parallel reduction(+ : dissipated, work, stored, fracture, broke)
   {
     BondLanes c;
     constexpr int W = BondLanes::W;
@@ -334,7 +334,7 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
       // The sums and the adds into the particles, in bond order. No bond of another block
       // running now touches i or j: plain adds, no race.
       for (int l = 0; l < count; ++l) {
-        if (released[l] >= 0) dissipated += released[l];
+        if (released[l] >= 0) dissipated += released[l], fracture += released[l];
         if (gone[l]) {
           ++broke;
           continue;
@@ -376,7 +376,7 @@ BondStepResult bond_forces(Particles& P, Bonds& B, const BondParams& bp, double 
       }
     }
   }
-  return {dissipated, work, stored, broke};
+  return {dissipated, work, stored, broke, fracture};
 }
 #undef ICEDEM_TURN
 

@@ -11,6 +11,7 @@ struct BondStepResult {
   double work = 0;        // J this step: work of the bond forces and moments on the spheres
   double stored = 0;      // J in the unbroken bonds at the end of the step, damage included
   int broke = 0;          // bonds that broke this step
+  double fracture = 0;    // J this step released by damage (part of `dissipated`)
 };
 
 // Updates every unbroken bond's elastic forces incrementally from the particles' motion

@@ -109,7 +109,10 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
                "t,kinetic,bond_elastic,contact_elastic,wall_elastic,boundary_elastic,gravity,"
                "buoyancy,hull_work,"
                "dissipated,window_exchange,"
-               "balance_error\n");
+               "balance_error");
+  for (int k = 0; k < kLossKinds; ++k)
+    std::fprintf(energy_, ",dissipated_%s", loss_name(static_cast<Loss>(k)));
+  std::fputc('\n', energy_);
   check(forces_, "forces.csv");
 }
 
@@ -169,9 +172,11 @@ void RunRecorder::emit(const ForceRow& r, const Energy& e) {
   std::fprintf(forces_, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%d", r.motion.speed, r.motion.heave,
                r.motion.roll, r.motion.pitch, r.motion.yaw, r.awake, r.spheres);
   std::fputc('\n', forces_);
-  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t,
+  std::fprintf(energy_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", r.t,
                e.kinetic, e.bond_elastic, e.contact_elastic, e.wall_elastic, e.boundary_elastic,
                e.gravity, e.buoyancy, e.hull_work, e.dissipated, e.window_exchange, e.balance());
+  for (double v : e.dissipated_by) std::fprintf(energy_, ",%.9g", v);
+  std::fputc('\n', energy_);
   check(forces_, "forces.csv");
   check(energy_, "energy.csv");
 }
@@ -399,6 +404,31 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
       component_means([](const ForceRow& r) { return r.resistance_by_region; }, kHullRegionNames);
   j["resistance_by_ice_state"] = component_means(
       [](const ForceRow& r) { return r.resistance_by_state; }, analysis::kIceStateNames);
+  // Where the hull's work goes over the steady stage, in W: the change of each cumulative
+  // energy between the stage's first and last rows over their interval. The hull's power plus
+  // the window's exchange equals the stored energy's rate plus the dissipation's (energy.h).
+  {
+    json pw = nullptr;
+    size_t a = rows_.size(), b = rows_.size();
+    for (size_t k = 0; k < rows_.size() && !st.steady.empty; ++k) {
+      if (rows_[k].t < st.steady.t0_s || rows_[k].t > st.steady.t1_s) continue;
+      if (a == rows_.size()) a = k;
+      b = k;
+    }
+    if (a < rows_.size() && b > a && rows_[b].t > rows_[a].t) {
+      const Energy &e0 = energies_[a], &e1 = energies_[b];
+      const double inv = 1.0 / (rows_[b].t - rows_[a].t);
+      pw = json::object();
+      pw["hull_work"] = (e1.hull_work - e0.hull_work) * inv;
+      pw["stored"] = (e1.stored() - e0.stored()) * inv;
+      pw["window_exchange"] = (e1.window_exchange - e0.window_exchange) * inv;
+      pw["dissipated"] = (e1.dissipated - e0.dissipated) * inv;
+      for (int k = 0; k < kLossKinds; ++k)
+        pw[std::string("dissipated_") + loss_name(static_cast<Loss>(k))] =
+            (e1.dissipated_by[k] - e0.dissipated_by[k]) * inv;
+    }
+    j["steady_power_w"] = pw;
+  }
   // While the stem is in the ice (from first contact until it has passed the far edge, or
   // the record's end): the mean a run without a steady stage can still give, labelled so.
   const Params& p = sim.params();

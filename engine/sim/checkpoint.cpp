@@ -98,7 +98,7 @@ void Simulation::save(ByteWriter& w) const {
   w.pod(m.tri_steps), w.pod(m.load);
   w.vec(m.patch_load.peaks());
   w.vec(m.breaks);
-  w.pod(m.crushing_work);
+  w.pod(m.crushing_work), w.pod(m.dissipated_by);
   w.pod(m.broken), w.pod(m.hull_work), w.pod(m.dissipated), w.pod(m.contact_elastic),
       w.pod(m.wall_elastic);
   w.pod(m.boundary_elastic), w.pod(m.released);
@@ -156,6 +156,8 @@ void Simulation::load(ByteReader& r) {
   r.vec(m.breaks);
   m.breaks.reserve(m.B.size());
   m.crushing_work = r.pod<double>();
+  std::memcpy(m.dissipated_by, r.pod<std::array<double, kLossKinds>>().data(),
+              sizeof m.dissipated_by);
   m.broken = r.pod<int>();
   m.hull_work = r.pod<double>();
   m.dissipated = r.pod<double>();

@@ -26,7 +26,8 @@ struct CheckpointError : std::runtime_error {
 // 13: the spheres' crushed depths (wall.crushing_strength; empty without it), the crushing work.
 // 14: the spheres counted per step; the moving window's spheres' cells, tiles, bond types and
 //     record (window.enabled; empty without it).
-constexpr uint32_t kCheckpointVersion = 14;
+// 15: the dissipated energy by mechanism (sim/energy.h Loss).
+constexpr uint32_t kCheckpointVersion = 15;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

@@ -14,6 +14,29 @@ inline const char* ledger_part_name(LedgerPart p) {
   return names[static_cast<int>(p)];  // kCount names the motion (the integrator's share)
 }
 
+// Where the dissipated energy went, by mechanism. `hull` is the wall's damping and friction,
+// `hull_crushing` what crushing at the hull took off the spheres (wall.crushing_strength),
+// `boundary` the tethers' dashpots and the tethers released (where the hull reaches the band,
+// or the moving window's front passes it), `rest` the kinetic energy of spheres stopped as they
+// fell asleep (sim/sleep.h).
+enum class Loss {
+  kBondFracture,  // released by bond damage: the softening branch of Fig. 1b, to breakage
+  kBondDamping,   // the bonds' viscous damping
+  kContacts,      // sphere-sphere contacts: damping and friction slip (eq. [3]-[6])
+  kHull,
+  kHullCrushing,
+  kWater,  // drag force and torque
+  kBoundary,
+  kRest,
+  kCount
+};
+constexpr int kLossKinds = static_cast<int>(Loss::kCount);
+inline const char* loss_name(Loss k) {
+  static const char* names[] = {"bond_fracture", "bond_damping", "contacts", "hull",
+                                "hull_crushing", "water",        "boundary", "rest"};
+  return names[static_cast<int>(k)];
+}
+
 // Energy ledger (J).
 struct Energy {
   double kinetic = 0;           // translational + rotational
@@ -25,6 +48,8 @@ struct Energy {
   double boundary_elastic = 0;  // stored in the boundary tethers
   double hull_work = 0;         // work done by the hull on the ice, cumulative
   double dissipated = 0;  // damping, friction, drag, bond softening, released tethers, cumulative
+  // The same, by mechanism (J, cumulative): sums to `dissipated` up to rounding.
+  double dissipated_by[kLossKinds] = {};
   // The moving window (sim/ice_window.h): stored energy its new strips brought in less what
   // the spheres removed astern carried out, cumulative; 0 without it.
   double window_exchange = 0;

@@ -291,6 +291,7 @@ void Simulation::Impl::compute_forces() {
     const RestingRuns rest = use_sleep ? resting_bonds(sleep) : RestingRuns{};
     const BondStepResult r = bond_forces(P, B, p.bond, dt, t, &rest);
     book(LedgerPart::kBonds, r.stored, r.dissipated, r.work);
+    lose(Loss::kBondFracture, r.fracture), lose(Loss::kBondDamping, r.dissipated - r.fracture);
     if (r.broke > 0) {
       for (int b = 0; b < B.size(); ++b)
         if (B.state[b] == kBroken && B.break_time[b] == t) {
@@ -314,6 +315,7 @@ void Simulation::Impl::compute_forces() {
     const RestingRuns rest = use_sleep ? resting_pairs(sleep) : RestingRuns{};
     const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, &rest);
     book(LedgerPart::kContacts, r.elastic, r.dissipated, r.work);
+    lose(Loss::kContacts, r.dissipated);
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
     // their own radius times its n x f_t as torque. A resting sphere's force is not used.
@@ -338,11 +340,13 @@ void Simulation::Impl::compute_forces() {
     const WaterStepResult r =
         water_forces(P, p.water, g, dt, fs, use_sleep ? water_potential.data() : nullptr);
     book(LedgerPart::kWater, r.stored + sleeping_water, r.dissipated, r.work);
+    lose(Loss::kWater, r.dissipated);
   }
   if (use_boundary) {
     ScopedTimer timer(timers, Part::kBoundary);
     const BoundaryStepResult r = boundary_forces(P, p.boundary, k_tether, dt);
     book(LedgerPart::kBoundary, r.elastic, r.dissipated, r.work);
+    lose(Loss::kBoundary, r.dissipated);
     boundary_elastic = r.elastic;
   }
   if (use_hull) {
@@ -354,6 +358,7 @@ void Simulation::Impl::compute_forces() {
     crushing_work += r.crushing;
     hull_step_work = r.work;
     book(LedgerPart::kHull, r.elastic, r.dissipated, r.particle_work);
+    lose(Loss::kHull, r.dissipated - r.crushing), lose(Loss::kHullCrushing, r.crushing);
     wall_elastic = r.elastic;
     // Global and per-triangle load, summed in particle order.
     std::fill(tri_force.begin(), tri_force.end(), 0.0);
@@ -378,6 +383,7 @@ void Simulation::Impl::compute_forces() {
         // Its tether's energy goes from the stored books to the dissipated ones.
         const double e = release_tether(P, i, p.boundary, k_tether);
         book(LedgerPart::kBoundary, -e, e, 0);
+        lose(Loss::kBoundary, e);
         boundary_elastic -= e;
         ++released;
       }
@@ -442,6 +448,7 @@ void Simulation::Impl::advance_window() {
   double released_j = 0;
   for (int i : window_leave) released_j += release_tether(P, i, p.boundary, k_tether);
   dissipated += released_j;
+  lose(Loss::kBoundary, released_j);
   win.band_released += static_cast<long long>(window_leave.size());
   win.spheres_removed += n0 - kept;
   win.bonds_removed += nb0 - nb_kept;
@@ -520,6 +527,7 @@ void Simulation::step() {
     // They stay at the fringe until the next wake pass marks it again.
     const double stopped = sleep_pass(m.P, m.B, m.sleep_rules, &sp, m.sleep);
     m.dissipated += stopped;
+    m.lose(Loss::kRest, stopped);
     m.last_stored[kLedgerParts] -= stopped;
   }
 }
@@ -718,6 +726,7 @@ Energy Simulation::Impl::energy() const {
   e.boundary_elastic = m.boundary_elastic;
   e.hull_work = m.hull_work;
   e.dissipated = m.dissipated;
+  for (int k = 0; k < kLossKinds; ++k) e.dissipated_by[k] = m.dissipated_by[k];
   e.window_exchange = m.win.exchange;
   for (int k = 0; k <= kLedgerParts; ++k) {
     e.step_residual[k] = m.step_residual[k];

@@ -67,6 +67,8 @@ struct Simulation::Impl {
   int released = 0;  // boundary particles released where the hull reached them
   double hull_work = 0, dissipated = 0, contact_elastic = 0, wall_elastic = 0, boundary_elastic = 0;
   double crushing_work = 0;  // J crushed at the hull, cumulative (part of `dissipated`)
+  double dissipated_by[kLossKinds] = {};  // J, `dissipated` by mechanism (sim/energy.h)
+  void lose(Loss k, double j) { dissipated_by[static_cast<int>(k)] += j; }
   // The step's own books, per part (sim/energy.h): what compute_forces found this step...
   struct StepBooks {
     double stored = 0, dissipated = 0, work = 0;  // J
