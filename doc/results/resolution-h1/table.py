@@ -6,7 +6,9 @@ calibrated by `icedem run` to the same ice (sigma_f 0.5 MPa, E 2 GPa) at its own
 prints one row per run over its steady stage (summary.json `steady_window`, the bow in the ice):
 the mean resistance with its batch-means error (five equal parts of the stage: the standard
 error of their means, as `icedem sweep`'s mean_resistance_stderr_N), the split by hull region,
-the bonds broken, the median piece, the spheres, the step and the wall time.
+the bonds broken, the median piece, the spheres, the step and the wall time. Runs whose
+summary.json has `steady_power_w` (energy.csv by mechanism, from stop 33) get a second table:
+where the hull's power goes over the steady stage, in kW and as a share of it.
 
   python3 doc/results/resolution-h1/table.py NAME=DIR...
 """
@@ -44,5 +46,26 @@ def main():
               f"| {s['bonds_broken']} | {s['breaking_length']:.2f} | {s['wall_seconds'] / 60:.1f} |")
 
 
+def power_table():
+    keys = ["stored", "dissipated_bond_fracture", "dissipated_bond_damping", "dissipated_contacts",
+            "dissipated_hull", "dissipated_water", "dissipated_boundary", "dissipated_rest"]
+    runs = []
+    for arg in sys.argv[1:]:
+        name, run = arg.split("=", 1)
+        pw = json.load(open(f"{run}/summary.json")).get("steady_power_w")
+        if pw:
+            runs.append((name, pw))
+    if not runs:
+        return
+    print()
+    print("| run | hull power (kW) | " + " | ".join(k.replace("dissipated_", "") for k in keys) + " |")
+    print("|---|---|" + "---|" * len(keys))
+    for name, pw in runs:
+        h = pw["hull_work"]
+        cells = [f"{pw[k] / 1e3:.0f} ({100 * pw[k] / h:.0f} %)" for k in keys]
+        print(f"| {name} | {h / 1e3:.0f} | " + " | ".join(cells) + " |")
+
+
 if __name__ == "__main__":
     main()
+    power_table()
