@@ -78,6 +78,17 @@ TEST(EnergyByMechanism, AShipRunBooksEveryJouleDissipatedToOneMechanism) {
     const std::string key = std::string("dissipated_") + loss_name(static_cast<Loss>(k));
     std::printf("    %-26s %9.1f W\n", key.c_str(), double(pw[key]));
   }
+  // The report shows the same table, a row per mechanism.
+  ASSERT_EQ(icedem("report " + (dir / "out").string() + " --snapshots none --threads 1",
+                   (dir / "report.log").string()),
+            0)
+      << slurp(dir / "report.log");
+  const std::string html = slurp(dir / "out" / "report.html");
+  EXPECT_NE(html.find("<h2>Where the hull's work goes</h2>"), std::string::npos);
+  for (int k = 0; k < kLossKinds; ++k)
+    EXPECT_NE(html.find(std::string("dissipated: ") + loss_name(static_cast<Loss>(k))),
+              std::string::npos)
+        << loss_name(static_cast<Loss>(k));
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "common/args.h"
 #include "output/run_recorder.h"
 #include "scene/scene.h"
+#include "sim/energy.h"
 
 namespace icedem::cli {
 namespace {
@@ -309,6 +310,38 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
       why += " (" + j["no_steady_stage"].value("reason", std::string()) + ")";
     if (!s.present) why = "summary.json is missing or unreadable";
     pg.miss("resistance by component", why);
+  }
+
+  // Where the hull's work goes (summary.json steady_power_w): the steady stage's rates, each
+  // with its share of the hull's power; hull + window = stored + the dissipation's parts.
+  pg.body << "<h2>Where the hull's work goes</h2>\n";
+  if (s.present && j.contains("steady_power_w") && j["steady_power_w"].is_object() &&
+      j["steady_power_w"].value("hull_work", json(nullptr)).is_number()) {
+    pg.present.push_back("power by mechanism");
+    const json& pw = j["steady_power_w"];
+    const double hull = pw["hull_work"].get<double>();
+    pg.body << "<p>Steady stage, the hull's power " << fmt(hull / 1e3, 4)
+            << " kW: where it goes, in kW and as a share of it.</p>\n"
+            << "<table><tr><th>into</th><th>kW</th><th>share</th></tr>\n";
+    std::vector<std::pair<std::string, std::string>> rows = {
+        {"stored", "stored (kinetic, elastic, potential: pieces pushed under and lifted)"}};
+    for (int k = 0; k < kLossKinds; ++k) {
+      const std::string name = loss_name(static_cast<Loss>(k));
+      rows.push_back({"dissipated_" + name, "dissipated: " + name});
+    }
+    rows.push_back({"window_exchange", "brought in by the moving window (an input)"});
+    for (const auto& [key, label] : rows) {
+      const json v = pw.value(key, json(nullptr));
+      const double x = v.is_number() ? v.get<double>() : kNaN;
+      pg.body << "<tr><td>" << esc(label) << "</td><td>" << fmt(x / 1e3, 4) << "</td><td>"
+              << (hull != 0 && std::isfinite(x) ? fmt(100 * x / hull, 3) + " %" : "-")
+              << "</td></tr>\n";
+    }
+    pg.body << "</table>\n";
+  } else {
+    pg.miss("power by mechanism", s.present ? "the run has no steady stage, or was written "
+                                              "before energy.csv had its mechanisms"
+                                            : "summary.json is missing or unreadable");
   }
 
   // Summary table.
