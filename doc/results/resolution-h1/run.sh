@@ -22,7 +22,12 @@ for r in random-1 cubic-1 hcp-1 cubic-2 hcp-2; do
 done
 python3 doc/results/resolution-h1/table.py random-1=$out/random-1 cubic-1=$out/cubic-1 hcp-1=$out/hcp-1 \
   cubic-2=$out/cubic-2 hcp-2=$out/hcp-2
-# The third level (stop 32 ran it to t = 13.7 s; about 1.3 h or more on two threads to the end):
-# cubic on three layers, d = h / 3, 108 000 spheres.
+# The third level: cubic on three layers, d = h / 3, 108 000 spheres (2.3 h on two threads,
+# partly shared, stop 32 to 13.7 s and stop 33 from its checkpoint to the end).
 build/app/icedem run "$scene" --set ice.thickness=1.0 --set ice.packing=cubic --set ice.layers=3 \
   --threads 2 --quiet --out "$out/cubic-3"
+mkdir -p doc/results/resolution-h1/cubic-3
+cp "$out/cubic-3/summary.json" "$out/cubic-3/forces.csv" doc/results/resolution-h1/cubic-3/
+python3 doc/results/resolution-h1/table.py cubic-3=$out/cubic-3
+python3 doc/results/slow-bow/plot_breaks.py --extent -5,55,-26,26,5 doc/results/resolution-h1/breaks.png \
+  1=$out/random-1 1=$out/cubic-1 1=$out/hcp-1 2=$out/cubic-2 2=$out/hcp-2 3=$out/cubic-3
