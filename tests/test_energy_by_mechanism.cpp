@@ -1,10 +1,10 @@
 // Where the hull's work goes (sim/energy.h Loss): energy.csv splits the cumulative dissipated
-// energy by mechanism (bond fracture, bond damping, sphere contacts, the hull's wall, crushing
-// at the hull, water drag, the boundary, spheres stopped as they fall asleep), and summary.json
-// gives the steady stage's power by mechanism (`steady_power_w`). Each mechanism alone is
-// checked against its closed form in test_physics_bond_failure (fracture: the area under the
-// softening law) and test_physics_collision (contacts: the kinetic energy a collision loses);
-// this test holds the split of a whole ship run to the books it splits.
+// energy by mechanism (bond fracture and damping, the sphere contacts' and the hull wall's
+// damping and friction, crushing at the hull, water drag, the boundary, spheres stopped as they
+// fall asleep), and summary.json gives the steady stage's power by mechanism (`steady_power_w`).
+// Each mechanism alone is checked against its closed form in test_physics_bond_failure (fracture:
+// the area under the softening law) and test_physics_collision (contacts: the kinetic energy a
+// collision loses); this test holds the split of a whole ship run to the books it splits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,7 +35,7 @@ TEST(EnergyByMechanism, AShipRunBooksEveryJouleDissipatedToOneMechanism) {
   std::vector<size_t> cols;
   for (int k = 0; k < kLossKinds; ++k)
     cols.push_back(e.col(std::string("dissipated_") + loss_name(static_cast<Loss>(k))));
-  // energy.csv writes 9 significant digits: each of the eight parts is within 5e-9 of itself,
+  // energy.csv writes 9 significant digits: each of the ten parts is within 5e-9 of itself,
   // and none is larger than the total, so their sum is the total's within 1e-7 of it.
   for (size_t r = 0; r < e.rows.size(); ++r) {
     const auto& v = e.rows[r];
@@ -54,8 +54,10 @@ TEST(EnergyByMechanism, AShipRunBooksEveryJouleDissipatedToOneMechanism) {
   ASSERT_GT(int(j["bonds_broken"]), 0) << "the scene must break ice for this test to hold";
   EXPECT_GT(part(Loss::kBondFracture), 0.0);
   EXPECT_GT(part(Loss::kBondDamping), 0.0);
-  EXPECT_GT(part(Loss::kContacts), 0.0);
-  EXPECT_GT(part(Loss::kHull), 0.0);
+  EXPECT_GT(part(Loss::kContactDamping), 0.0);
+  EXPECT_GT(part(Loss::kContactFriction), 0.0);
+  EXPECT_GT(part(Loss::kHullDamping), 0.0);
+  EXPECT_GT(part(Loss::kHullFriction), 0.0);
   EXPECT_GT(part(Loss::kWater), 0.0);
   EXPECT_EQ(part(Loss::kHullCrushing), 0.0) << "the scene has no wall.crushing_strength";
 

@@ -70,6 +70,7 @@ struct Collision {
   double kinetic_lost = 0;   // J, the kinetic energy before less after
   double contacts_loss = 0;  // J, what the books put to the contacts (sim/energy.h Loss)
   double other_loss = 0;     // J, what they put anywhere else
+  double friction_loss = 0;  // J, of contacts_loss, to friction and tangential damping
 };
 
 // Runs one head-on collision of spheres of radii r1, r2 with relative speed v0.
@@ -118,7 +119,9 @@ Collision collide(double e, double dt, bool clamp, double r1 = 0.15, double r2 =
   c.restitution = v_after / v0;
   c.kinetic_lost = 0.5 * (m1 * m2 / (m1 + m2)) * v0 * v0 - sim.energy().kinetic;
   const Energy en = sim.energy();
-  c.contacts_loss = en.dissipated_by[static_cast<int>(Loss::kContacts)];
+  c.contacts_loss = en.dissipated_by[static_cast<int>(Loss::kContactDamping)] +
+                    en.dissipated_by[static_cast<int>(Loss::kContactFriction)];
+  c.friction_loss = en.dissipated_by[static_cast<int>(Loss::kContactFriction)];
   c.other_loss = en.dissipated - c.contacts_loss;
   return c;
 }
@@ -227,7 +230,9 @@ TEST(PhysicsCollision, DampingLossIsBookedToContactsAsTheKineticEnergyLost) {
       const Collision c = collide(e, dt, false);
       ASSERT_TRUE(c.separated) << "e = " << e;
       EXPECT_NEAR(c.contacts_loss, c.kinetic_lost, 0.01 * c.kinetic_lost) << "e = " << e;
-      EXPECT_EQ(c.other_loss, 0.0) << "e = " << e;
+      EXPECT_NEAR(c.other_loss, 0.0, 1e-12 * c.contacts_loss) << "e = " << e;  // round-off
+      // Head-on: no tangential motion, so nothing to friction but round-off.
+      EXPECT_LT(c.friction_loss, 1e-12 * c.contacts_loss) << "e = " << e;
       err[k++] = std::abs(c.contacts_loss / c.kinetic_lost - 1);
       std::printf("  e = %.1f dt = %.0e s: booked to contacts %.6f J, kinetic energy lost %.6f J\n",
                   e, dt, c.contacts_loss, c.kinetic_lost);

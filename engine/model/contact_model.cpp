@@ -39,13 +39,13 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
   const double kn = cp.kn, ks = cp.ks_ratio * cp.kn;
   const double ks_ratio = cp.ks_ratio, friction = cp.friction;
   const bool clamp = cp.clamp_normal;
-  double dissipated = 0, elastic = 0, work = 0;
+  double dissipated = 0, elastic = 0, work = 0, tangential = 0;
   int active = 0;
   const uint8_t* asleep = rest ? rest->asleep : nullptr;
   const uint8_t* run_rests = rest ? rest->run_rests : nullptr;
   const double* run_energy = rest ? rest->run_energy : nullptr;
   const int runs = (np + kRestingRun - 1) / kRestingRun;
-#pragma omp parallel reduction(+ : dissipated, elastic, work, active)
+#pragma omp parallel reduction(+ : dissipated, elastic, work, tangential, active)
   {
     ContactLanes c;
     constexpr int W = ContactLanes::W;
@@ -143,6 +143,7 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
         ++active;
         dissipated += c.lost_n[l];
         dissipated += c.lost_t[l];
+        tangential += c.lost_t[l];
         L.shear[q] = {c.sx[l], c.sy[l], c.sz[l]};
         elastic += c.elastic[l];
         L.f_on_i[q] = {c.fx[l], c.fy[l], c.fz[l]};
@@ -193,7 +194,7 @@ ContactStepResult contact_forces(const Particles& P, PairList& L, const ContactP
     }
     if (count > 0) run_chunk(count);
   }
-  return {dissipated, elastic, work, active};
+  return {dissipated, elastic, work, active, tangential};
 }
 
 double contact_stored_energy(const Particles& P, const PairList& L, const ContactParams& cp) {

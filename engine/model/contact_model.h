@@ -18,6 +18,7 @@ struct ContactStepResult {
   double elastic = 0;     // J stored in the springs at the end of the step
   double work = 0;        // J this step: work of the contact forces on the spheres (-f . v dt)
   int active = 0;         // pairs in contact
+  double tangential = 0;  // J this step: friction slip and tangential damping (part of dissipated)
 };
 
 // Computes the force of every listed pair (PairList::f_on_i, lever_torque).

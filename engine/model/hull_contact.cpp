@@ -253,7 +253,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
   const int n = only.size(P.size());
   const double zeta = damping_ratio(wp.restitution);
   const Mat3& R = pose.rot;
-  double work = 0, dissipated = 0, elastic = 0, particle_work = 0, crushing = 0;
+  double work = 0, dissipated = 0, elastic = 0, particle_work = 0, crushing = 0, friction = 0;
   int searched = 0;
   const double sigma_c = wp.crushing_strength;
   if (sigma_c > 0 && P.crushed.size() != P.pos.size())
@@ -262,7 +262,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
         " sized to the particles");
   double* crushed = sigma_c > 0 ? P.crushed.data() : nullptr;
 #pragma omp parallel for schedule(static) \
-    reduction(+ : work, dissipated, elastic, particle_work, crushing, searched)
+    reduction(+ : work, dissipated, elastic, particle_work, crushing, friction, searched)
   for (int k = 0; k < n; ++k) {
     const int i = only[k];  // a sphere not listed (asleep) was emptied outside the hull's zone
     s.count[i] = 0;         // force, moment, tri and fn are read only where it is 1
@@ -402,6 +402,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     work += dot(f, v_hull) * dt;
     particle_work += (dot(f, v_rel) + dot(f, v_hull)) * dt;  // F . v + T . w of the sphere
     dissipated += (normal_loss + ftm * vtl) * dt;
+    friction += ftm * vtl * dt;
     elastic += 0.5 * wp.kn * overlap * overlap;
     s.count[i] = 1;
     s.tri[i] = best_t;
@@ -411,7 +412,7 @@ HullStepResult hull_contact_forces(Particles& P, const HullGeometry& H, const Sh
     P.torque[i] += cross(nw * -r, ft);
     s.force[i] = -f;
   }
-  return {work, dissipated, elastic, particle_work, crushing, searched};
+  return {work, dissipated, elastic, particle_work, crushing, searched, friction};
 }
 
 }  // namespace icedem

@@ -119,6 +119,7 @@ struct HullStepResult {
   double particle_work = 0;  // J this step: work of the contact forces on the spheres
   double crushing = 0;       // J crushed off the spheres this step (part of `dissipated`)
   int searched = 0;          // spheres whose nearby triangles were searched in the grid
+  double friction = 0;       // J lost to wall friction this step (part of `dissipated`)
 };
 
 // Adds hull contact forces to P.force / P.torque and records each particle's load on the

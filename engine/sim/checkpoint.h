@@ -27,7 +27,8 @@ struct CheckpointError : std::runtime_error {
 // 14: the spheres counted per step; the moving window's spheres' cells, tiles, bond types and
 //     record (window.enabled; empty without it).
 // 15: the dissipated energy by mechanism (sim/energy.h Loss).
-constexpr uint32_t kCheckpointVersion = 15;
+// 16: contacts and hull split into damping and friction.
+constexpr uint32_t kCheckpointVersion = 16;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

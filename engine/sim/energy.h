@@ -14,16 +14,17 @@ inline const char* ledger_part_name(LedgerPart p) {
   return names[static_cast<int>(p)];  // kCount names the motion (the integrator's share)
 }
 
-// Where the dissipated energy went, by mechanism. `hull` is the wall's damping and friction,
-// `hull_crushing` what crushing at the hull took off the spheres (wall.crushing_strength),
-// `boundary` the tethers' dashpots and the tethers released (where the hull reaches the band,
-// or the moving window's front passes it), `rest` the kinetic energy of spheres stopped as they
-// fell asleep (sim/sleep.h).
+// Where the dissipated energy went, by mechanism. `hull_crushing` is what crushing at the hull took
+// off the spheres (wall.crushing_strength), `boundary` the tethers' dashpots and the tethers
+// released (where the hull reaches the band, or the moving window's front passes it), `rest` the
+// kinetic energy of spheres stopped as they fell asleep (sim/sleep.h).
 enum class Loss {
-  kBondFracture,  // released by bond damage: the softening branch of Fig. 1b, to breakage
-  kBondDamping,   // the bonds' viscous damping
-  kContacts,      // sphere-sphere contacts: damping and friction slip (eq. [3]-[6])
-  kHull,
+  kBondFracture,     // released by bond damage: the softening branch of Fig. 1b, to breakage
+  kBondDamping,      // the bonds' viscous damping
+  kContactDamping,   // sphere-sphere contacts' normal damping (eq. [3], [5]-[6])
+  kContactFriction,  // their friction slip and tangential damping (eq. [4])
+  kHullDamping,      // the wall's normal damping
+  kHullFriction,     // the wall's friction slip
   kHullCrushing,
   kWater,  // drag force and torque
   kBoundary,
@@ -32,8 +33,9 @@ enum class Loss {
 };
 constexpr int kLossKinds = static_cast<int>(Loss::kCount);
 inline const char* loss_name(Loss k) {
-  static const char* names[] = {"bond_fracture", "bond_damping", "contacts", "hull",
-                                "hull_crushing", "water",        "boundary", "rest"};
+  static const char* names[] = {
+      "bond_fracture", "bond_damping",  "contact_damping", "contact_friction", "hull_damping",
+      "hull_friction", "hull_crushing", "water",           "boundary",         "rest"};
   return names[static_cast<int>(k)];
 }
 

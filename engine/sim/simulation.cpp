@@ -315,7 +315,8 @@ void Simulation::Impl::compute_forces() {
     const RestingRuns rest = use_sleep ? resting_pairs(sleep) : RestingRuns{};
     const ContactStepResult r = contact_forces(P, pairs, p.contact, dt, &rest);
     book(LedgerPart::kContacts, r.elastic, r.dissipated, r.work);
-    lose(Loss::kContacts, r.dissipated);
+    lose(Loss::kContactDamping, r.dissipated - r.tangential);
+    lose(Loss::kContactFriction, r.tangential);
     contact_elastic = r.elastic;
     // Gather the pairs' forces per particle, in incidence order. Both spheres of a pair get
     // their own radius times its n x f_t as torque. A resting sphere's force is not used.
@@ -358,7 +359,8 @@ void Simulation::Impl::compute_forces() {
     crushing_work += r.crushing;
     hull_step_work = r.work;
     book(LedgerPart::kHull, r.elastic, r.dissipated, r.particle_work);
-    lose(Loss::kHull, r.dissipated - r.crushing), lose(Loss::kHullCrushing, r.crushing);
+    lose(Loss::kHullDamping, r.dissipated - r.crushing - r.friction);
+    lose(Loss::kHullFriction, r.friction), lose(Loss::kHullCrushing, r.crushing);
     wall_elastic = r.elastic;
     // Global and per-triangle load, summed in particle order.
     std::fill(tri_force.begin(), tri_force.end(), 0.0);

@@ -47,8 +47,9 @@ def main():
 
 
 def power_table():
-    keys = ["stored", "dissipated_bond_fracture", "dissipated_bond_damping", "dissipated_contacts",
-            "dissipated_hull", "dissipated_water", "dissipated_boundary", "dissipated_rest"]
+    keys = ["stored", "dissipated_bond_fracture", "dissipated_bond_damping", "dissipated_contact_damping",
+            "dissipated_contact_friction", "dissipated_hull_damping", "dissipated_hull_friction",
+            "dissipated_water", "dissipated_boundary", "dissipated_rest"]
     runs = []
     for arg in sys.argv[1:]:
         name, run = arg.split("=", 1)
@@ -62,7 +63,19 @@ def power_table():
     print("|---|---|" + "---|" * len(keys))
     for name, pw in runs:
         h = pw["hull_work"]
-        cells = [f"{pw[k] / 1e3:.0f} ({100 * pw[k] / h:.0f} %)" for k in keys]
+        # Runs written before stop 33's split of contacts and hull into damping and friction
+        # give dissipated_contacts and dissipated_hull: shown (marked *) under the damping
+        # columns, with - under friction.
+        old = {"dissipated_contact_damping": "dissipated_contacts",
+               "dissipated_hull_damping": "dissipated_hull"}
+
+        def cell(k):
+            key = k if k in pw else old.get(k)
+            if key not in pw:
+                return "-"
+            mark = "*" if key != k else ""
+            return f"{pw[key] / 1e3:.0f}{mark} ({100 * pw[key] / h:.0f} %)"
+        cells = [cell(k) for k in keys]
         print(f"| {name} | {h / 1e3:.0f} | " + " | ".join(cells) + " |")
 
 
