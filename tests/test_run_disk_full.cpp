@@ -33,7 +33,8 @@ TEST(RunDiskFull, AFullDiskDuringAResumeStopsItNamingTheFileAndKeepsEverythingWr
   ASSERT_FALSE(checkpoint.empty());
   ASSERT_FALSE(forces.empty());
   // The energy rows of the resumed run go to a device that is always full: the first flush of
-  // its 4 KiB buffer fails part-way through the resumed run.
+  // its 4 KiB buffer fails, as the resume writes the saved rows again (their 22 columns fill
+  // it) or later in the run. Either way the run stops naming the file, exit 1.
   fs::create_symlink("/dev/full", run / "energy.csv.part");
   EXPECT_EQ(icedem("run --threads 1 --resume " + run.string(), (d / "log").string()), 1);
   const std::string log = slurp(d / "log");

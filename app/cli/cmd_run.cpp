@@ -229,7 +229,12 @@ int cmd_run(int argc, char** argv) {
       if (saved != to_toml(as_saved))
         throw CheckpointError(out + "/checkpoint.bin: was written for another scene than " + scene);
       sim.load(r);
-      rec->restore(r);
+      try {
+        rec->restore(r);  // writes the saved rows again into forces.csv.part and energy.csv.part
+      } catch (const OutputError& e) {
+        // A full disk while writing them: the checkpoint was only read, so it is intact.
+        return stopped_by_write_failure(e.what(), out, sim.time(), sim.time());
+      }
       drv.acc = r.pod<ForceRow>();
       drv.acc_steps = r.pod<long long>();
       drv.wall_before = r.pod<double>();
