@@ -16,5 +16,12 @@ for cd in 0 1.0 1.5; do
   cp "$out/cubic-1-w70-cd$cd/summary.json" "$out/cubic-1-w70-cd$cd/forces.csv" \
     "$out/cubic-1-w70-cd$cd/energy.csv" doc/results/resolution-h1/cubic-1-w70-cd$cd/
 done
+# And the direct check: two cubic layers with one layer's drag per plan area (C_d 0.25; about 45 min).
+${ICEDEM:-build/app/icedem} run "$scene" --set ice.thickness=1.0 --set ice.width=70 --set ice.packing=cubic \
+  --set ice.layers=2 --set water.drag_coefficient=0.25 --threads 1 --quiet --out "$out/cubic-2-w70-cd0.25"
+mkdir -p doc/results/resolution-h1/cubic-2-w70-cd0.25
+cp "$out/cubic-2-w70-cd0.25/summary.json" "$out/cubic-2-w70-cd0.25/forces.csv" \
+  "$out/cubic-2-w70-cd0.25/energy.csv" doc/results/resolution-h1/cubic-2-w70-cd0.25/
 python3 doc/results/resolution-h1/table.py cubic-1-w70=$out/cubic-1-w70 cubic-1-w70-cd0=$out/cubic-1-w70-cd0 \
-  cubic-1-w70-cd1.0=$out/cubic-1-w70-cd1.0 cubic-1-w70-cd1.5=$out/cubic-1-w70-cd1.5
+  cubic-1-w70-cd1.0=$out/cubic-1-w70-cd1.0 cubic-1-w70-cd1.5=$out/cubic-1-w70-cd1.5 \
+  cubic-2-w70=$out/cubic-2-w70 cubic-2-w70-cd0.25=$out/cubic-2-w70-cd0.25
