@@ -159,7 +159,7 @@ TEST(PhysicsBond, TensionFollowsSofteningLawAndBreaksAtDeltaMax) {
     // break's step, an opening of v dt against delta_max: 3e-4 of it (softening 1).
     const Energy en = sim->energy();
     const double area = 0.5 * Fpeak * dmax;
-    EXPECT_NEAR(en.dissipated_by[static_cast<int>(Loss::kBondFracture)], area, 1e-3 * area)
+    EXPECT_NEAR(en.dissipated_by[static_cast<int>(Loss::kBondFracture)], area, 5e-4 * area)
         << "softening " << softening;
     EXPECT_EQ(en.dissipated_by[static_cast<int>(Loss::kBondDamping)], 0.0);
     EXPECT_EQ(en.dissipated, en.dissipated_by[static_cast<int>(Loss::kBondFracture)]);

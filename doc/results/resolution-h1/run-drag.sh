@@ -3,8 +3,9 @@
 # |u| u (model/water_model.h), so per unit of the cover's plan area it is n times one layer's on
 # n cubic layers: the stacked spheres do not shield each other. One cubic layer on the 70 m cover
 # with C_d = 0, 1.0 (two layers' drag per plan area) and 1.5 (three layers'), beside the
-# default 0.5. A diagnostic, not a calibration: C_d stays 0.5 in every scene. From the top of a
-# clone, after the build (about 2 min each on one thread):
+# default 0.5; then two cubic layers with one layer's drag per plan area (C_d 0.25). A
+# diagnostic, not a calibration: C_d stays 0.5 in every scene. From the top of a clone, after
+# the build (the one-layer runs about 2 min each on one thread, the two-layer one about 45 min):
 #   sh doc/results/resolution-h1/run-drag.sh
 set -e
 out=out/res-h1
