@@ -79,6 +79,10 @@ Params beam_params(double drag) {
   p.water.enabled = true;
   p.water.drag_coefficient = drag;
   p.water.rotational_drag = 1.0;
+  // The drag is the settling damper here, so every sphere has a lone sphere's: shielded by
+  // its bonds (the default), a sphere of the chain moving along it would have none, and the
+  // chain's axial motion, like a slender rod's, would not settle.
+  p.water.drag_shielding = false;
   return p;
 }
 

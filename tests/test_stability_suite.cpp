@@ -77,7 +77,11 @@ const Case kCases[] = {
     {"run-out-fast", 0.02, 10000, nullptr},
     {"run-out-slow", 0.02, 1000, nullptr},
     {"run-out-long", 0.02, 10000, nullptr},
-    {"turn-into-side", 0.02, 10000, nullptr},
+    // The turn shoulders the hull's side into the ice: impacts along the side. Since the drag
+    // is shielded by bonds (stop 34), the broken pieces meet the hull freer, and the watch sees
+    // one motion event at 1.4 s, 77.8 J against its 76 J threshold, with every force part's
+    // books held: the integrator's error at the automatic step, as in the 10 m/s cases below.
+    {"turn-into-side", 0.02, 10000, nullptr, true},
     {"narrow-cover", 0.02, 10000, nullptr},
 };
 
@@ -147,7 +151,8 @@ TEST_P(StabilitySuite, AutomaticStepFinishesFiniteWithBoundedEnergy) {
   // a jump, so an event here is either a defect or a watch that cries wolf. The two cases
   // whose hull strikes the ice at 10 m/s (a straight ship, a sliver triangle) move the balance
   // by up to 1.5 times the threshold in the intervals of the first impacts, by the integrator's
-  // own error at the automatic step (80-120 J of 0.05-0.2 MJ of work): there an event is
+  // own error at the automatic step (80-120 J of 0.05-0.2 MJ of work), and so does the turn
+  // into the side band (78 J of 0.07 MJ): there an event is
   // allowed, but it must be the motion's (every part's books hold), not a force part's.
   for (const auto& ev : sum["energy_watch"]["events"]) {
     EXPECT_TRUE(c.impact) << "an energy event in a quasi-static case: " << ev.dump(2);

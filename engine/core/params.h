@@ -59,10 +59,14 @@ struct WallParams {
 };
 
 struct WaterParams {
-  bool enabled = true;                   // buoyancy and drag; gravity acts regardless
-  double density = 1025.0;               // kg/m^3
-  double level = 0.0;                    // m, z of the free surface
-  double drag_coefficient = 0.5;         // C_d of a sphere, on the submerged frontal area
+  bool enabled = true;            // buoyancy and drag; gravity acts regardless
+  double density = 1025.0;        // kg/m^3
+  double level = 0.0;             // m, z of the free surface
+  double drag_coefficient = 0.5;  // C_d of a sphere, on the submerged frontal area
+  // The drag acts on the faces a sphere's bonded neighbours leave open (model/water_model.h):
+  // a piece's drag is that of its surface, whatever the spheres it is made of. false: every
+  // sphere has a lone sphere's drag.
+  bool drag_shielding = true;
   double rotational_drag = 0.05;         // C_r: torque = -C_r rho_w r^5 |w| w (submerged fraction)
   double current_x = 0.0;                // m/s, current velocity
   double current_y = 0.0;                // m/s

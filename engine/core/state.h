@@ -158,6 +158,18 @@ struct Incidence {
 };
 // clang-format on
 
+// Each particle's bonds in CSR form: particle p's are bond[start[p]] .. bond[start[p+1] - 1],
+// every bond listed at both its ends, broken ones too (they keep their index; read B.state).
+// Built between steps (build), when the bonds or the particle count change.
+// (a table of type, name, meaning (unit) and length: kept as aligned by hand)
+// clang-format off
+struct BondsOf {
+  std::vector<int32_t> start;     // n + 1
+  std::vector<int32_t> bond;      // bond index                                    2 nb
+  void build(const Bonds& B, int n);
+};
+// clang-format on
+
 // Removes the particles with new_index[k] < 0 and every bond that touches one, in place; the
 // rest keep their order, particle k becoming new_index[k] (increasing over the kept ones,
 // `kept` of them) and each kept bond's ends renumbered. Arrays not in use stay empty.

@@ -1,11 +1,58 @@
 #include "model/water_model.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "model/buoyancy.h"
 
 namespace icedem {
 
+namespace {
+
+// sum_j max(0, n_ij . u)^2 over sphere i's unbroken bonds, for a unit vector u.
+double bond_cover(const Particles& P, const Bonds& B, const BondsOf& of, int i, const Vec3& u) {
+  double c = 0;
+  for (int e = of.start[i]; e < of.start[i + 1]; ++e) {
+    const int b = of.bond[e];
+    if (B.state[b] == kBroken) continue;
+    const Vec3 d = P.pos[B.i[b] == i ? B.j[b] : B.i[b]] - P.pos[i];
+    const double du = dot(d, u);
+    if (du > 0) c += du * du / norm2(d);
+  }
+  return c;
+}
+
+}  // namespace
+
+double shield_reference(const Particles& P, const Bonds& B, const BondsOf& of) {
+  const int n = P.size();
+  if (B.size() == 0 || n == 0) return 1;
+  constexpr int kDirections = 24;
+  std::vector<double> cover(n);
+  for (int i = 0; i < n; ++i) {
+    double least = 0;
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = 2 * kPi * k / kDirections;
+      const Vec3 u{std::cos(a), std::sin(a), 0};
+      double c = 0;  // the in-plane bonds' cover (the cover's layers lie in z = const at creation)
+      for (int e = of.start[i]; e < of.start[i + 1]; ++e) {
+        const int b = of.bond[e];
+        const Vec3 d = P.pos[B.i[b] == i ? B.j[b] : B.i[b]] - P.pos[i];
+        const double du = dot(d, u), d2 = norm2(d);
+        if (du > 0 && d.z * d.z < 0.25 * d2) c += du * du / d2;
+      }
+      least = k == 0 ? c : std::min(least, c);
+    }
+    cover[i] = least;
+  }
+  const size_t k = static_cast<size_t>(0.9 * (n - 1));
+  std::nth_element(cover.begin(), cover.begin() + static_cast<long>(k), cover.end());
+  return cover[k] > 0 ? cover[k] : 1;
+}
+
 WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, double dt,
-                             SphereSet only, double* potential) {
+                             SphereSet only, double* potential, const DragShield* shield) {
   const Vec3 current{wp.current_x, wp.current_y, 0};
   double dissipated = 0, work = 0, stored = 0;
   const int n = only.size(P.size());
@@ -17,10 +64,16 @@ WaterStepResult water_forces(Particles& P, const WaterParams& wp, double g, doub
     const double z = P.pos[i].z - wp.level, c = P.cell_height[i];
     const double v_sub = particle_submerged_volume(r, P.volume[i], c, z);
     if (v_sub <= 0) continue;
-    // Drag on the sphere's frontal area, in the share of it under water.
+    // Drag on the sphere's frontal area, in the share of it under water and open to the flow.
     const double frac = c > 0 ? v_sub / P.volume[i] : v_sub / (4.0 / 3.0 * kPi * r * r * r);
     const Vec3 u = P.vel[i] - current;
-    const Vec3 drag = u * (-0.5 * wp.density * wp.drag_coefficient * kPi * r * r * frac * norm(u));
+    const double speed = norm(u);
+    double open = 1;
+    if (shield && speed > 0)
+      open = std::max(0.0, 1 - bond_cover(P, *shield->bonds, *shield->of, i, u * (1 / speed)) *
+                                   shield->inv_reference);
+    const Vec3 drag =
+        u * (-0.5 * wp.density * wp.drag_coefficient * kPi * r * r * frac * open * speed);
     const Vec3 tdrag = P.omega[i] * (-wp.rotational_drag * wp.density * r * r * r * r * r * frac *
                                      norm(P.omega[i]));
     const Vec3 f = Vec3{0, 0, wp.density * g * v_sub} + drag;

@@ -12,13 +12,37 @@ struct WaterStepResult {
   double stored = 0;      // J: potential of the buoyancy forces (rho_w g buoyancy_potential)
 };
 
+// The shielding of the drag by bonded neighbours (water.drag_shielding). Water flows onto a
+// sphere's face that no bonded neighbour covers: sphere i moving at u relative to the current
+// has the open share
+//   e_i = max(0, 1 - sum_j max(0, n_ij . u / |u|)^2 / c_ref)
+// of a lone sphere's drag, the sum over its unbroken bonds, n_ij the unit vector to j. The
+// squared cosine splits the drag among the faces as a flat face's pressure does (Newton's
+// sine-squared law); for the six neighbours of the cubic lattice the squares sum to 1 in every
+// direction. c_ref is what an interior sphere's bonds cover against a flow in the plane
+// (shield_reference): 1 on cubic, 1.5 on one hcp layer, 1.75-2 on more. So a sphere inside a
+// piece has no drag, one on its edge the share its open face turns to the flow, a lone one all
+// of it; and a piece's drag is its wetted surface's, the same on every resolution of the same
+// piece. Breaking a bond opens the face it joined.
+struct DragShield {
+  const Bonds* bonds = nullptr;
+  const BondsOf* of = nullptr;  // each sphere's bonds
+  double inv_reference = 1;     // 1 / c_ref
+};
+
+// c_ref for a packing: each sphere's cover, as its mean over 24 directions in the plane, at the
+// 90th percentile over the spheres (the interior ones, in a cover much wider than a few
+// spheres); 1 when no sphere is bonded.
+double shield_reference(const Particles& P, const Bonds& B, const BondsOf& of);
+
 // Adds buoyancy rho_w g V_sub (up) of the ice each particle stands for (model/buoyancy.h), drag
-// -1/2 rho_w C_d A f |u| u with u the velocity relative to the current and f = V_sub / V, and the
-// drag torque -C_r rho_w r^5 f |w| w.
+// -1/2 rho_w C_d A f e |u| u with u the velocity relative to the current, f = V_sub / V and e
+// the open share (DragShield; 1 without `shield`), and the drag torque -C_r rho_w r^5 f |w| w.
 // `only`: the spheres to act on (every one by default; with sleeping ice the awake ones,
 // sim/sleep.h). `potential` (per particle, or null): each sphere acted on keeps its buoyancy
 // potential (J) there; a sleeping one's stays what it was, and the caller counts it.
 WaterStepResult water_forces(Particles& P, const WaterParams& wp, double gravity, double dt,
-                             SphereSet only = {}, double* potential = nullptr);
+                             SphereSet only = {}, double* potential = nullptr,
+                             const DragShield* shield = nullptr);
 
 }  // namespace icedem

@@ -561,6 +561,11 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
   j["dt_limit"] = sim.step_limit().limit;
   j["dt_limit_bonds"] = sim.step_limit().bond_limit;
   j["dt_limit_contacts"] = sim.step_limit().contact_limit;
+  // The drag's shielding by bonds (water.drag_shielding): c_ref, what an interior sphere's bonds
+  // cover (model/water_model.h); null when off.
+  j["drag_shield_reference"] = sim.drag_shield_reference() > 0
+                                   ? nlohmann::json(sim.drag_shield_reference())
+                                   : nlohmann::json();
   j["steps"] = sim.steps();
   j["wall_seconds"] = wall;
   j["threads"] = threads;

@@ -135,6 +135,10 @@ const std::vector<Key>& keys() {
       NUM("water.level", water.level, "m", any(), "z of the free surface"),
       NUM("water.drag_coefficient", water.drag_coefficient, "-", non_negative(),
           "C_d on the submerged frontal area"),
+      BOOL("water.drag_shielding", water.drag_shielding,
+           "drag on the faces a sphere's bonded neighbours leave open, so that a piece's drag "
+           "is its surface's (README \"Water drag on a piece\"); false: a lone sphere's drag on "
+           "each"),
       NUM("water.rotational_drag", water.rotational_drag, "-", non_negative(),
           "C_r: drag torque -C_r rho_w r^5 |w| w on the submerged fraction"),
       NUM("water.current_x", water.current_x, "m/s", any(), "current velocity, x"),

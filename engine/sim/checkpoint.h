@@ -28,7 +28,9 @@ struct CheckpointError : std::runtime_error {
 //     record (window.enabled; empty without it).
 // 15: the dissipated energy by mechanism (sim/energy.h Loss).
 // 16: contacts and hull split into damping and friction.
-constexpr uint32_t kCheckpointVersion = 16;
+// 17: no new state; the water's drag is shielded by bonds (water.drag_shielding, on by
+//     default), so a run begun under 16 would go on under another drag.
+constexpr uint32_t kCheckpointVersion = 17;
 
 // Appends plain values and vectors of plain values to a byte buffer.
 class ByteWriter {

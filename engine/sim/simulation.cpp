@@ -158,6 +158,7 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     m.patch_load.build(*hull_mesh, m.hull.area, analysis::kPatchSide0, analysis::kPatchLevels);
     m.hull_world.resize(3 * static_cast<size_t>(nt));
   }
+  m.use_shield = m.use_water && m.use_bonds && m.p.water.drag_shielding;
   m.resize_per_sphere();  // the hull's per-sphere scratch, the room for the breaks
   if (m.use_boundary && m.use_bonds) {
     const double R = m.B.radius[0];
@@ -197,6 +198,11 @@ void Simulation::Impl::init(const TriMesh* hull_mesh) {
     init_sleep(m.sleep, m.B, n);
     m.water_potential.assign(n, 0);
     m.sum_sleepers();
+  }
+  if (m.use_shield) {
+    m.shield.bonds = &m.B;
+    m.shield.of = m.use_sleep ? &m.sleep.bonds : &m.water_bonds;
+    m.shield.inv_reference = 1 / shield_reference(m.P, m.B, *m.shield.of);
   }
   m.compute_forces();
   m.close_books(m.kick(0), true);
@@ -339,7 +345,8 @@ void Simulation::Impl::compute_forces() {
   if (use_water) {
     ScopedTimer timer(timers, Part::kWater);
     const WaterStepResult r =
-        water_forces(P, p.water, g, dt, fs, use_sleep ? water_potential.data() : nullptr);
+        water_forces(P, p.water, g, dt, fs, use_sleep ? water_potential.data() : nullptr,
+                     use_shield ? &shield : nullptr);
     book(LedgerPart::kWater, r.stored + sleeping_water, r.dissipated, r.work);
     lose(Loss::kWater, r.dissipated);
   }
@@ -426,6 +433,7 @@ void Simulation::Impl::resize_per_sphere() {
   for (int b = 0; b < B.size(); ++b) unbroken += B.state[b] != kBroken;
   breaks.reserve(breaks.size() + unbroken);
   use_bonds = B.size() > 0;
+  if (use_shield && !sleep_applies(p)) water_bonds.build(B, n);
 }
 
 void Simulation::Impl::advance_window() {
@@ -560,6 +568,9 @@ double Simulation::dt() const {
 }
 long long Simulation::steps() const {
   return impl_->steps;
+}
+double Simulation::drag_shield_reference() const {
+  return impl_->use_shield ? 1 / impl_->shield.inv_reference : 0;
 }
 const StepLimit& Simulation::step_limit() const {
   return impl_->limit;

@@ -74,6 +74,8 @@ class Simulation {
   double dt() const;    // s
   long long steps() const;
   const StepLimit& step_limit() const;
+  // c_ref of the drag's shielding by bonds (model/water_model.h); 0 when it is not in use.
+  double drag_shield_reference() const;
 
   // Diagnostics after the last step.
   const HullLoad& hull_load() const;  // instantaneous load of the last step

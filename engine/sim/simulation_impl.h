@@ -7,6 +7,7 @@
 #include "core/state.h"
 #include "geometry/ice_cover.h"
 #include "model/hull_contact.h"
+#include "model/water_model.h"
 #include "search/pair_list.h"
 #include "ship/free_hull.h"
 #include "sim/ice_window.h"
@@ -80,6 +81,13 @@ struct Simulation::Impl {
   double last_stored[kLedgerParts + 1] = {};
   double step_residual[kLedgerParts + 1] = {}, step_residual_t[kLedgerParts + 1] = {};
   StepTimers timers;
+  // The drag's shielding by bonded neighbours (water.drag_shielding, model/water_model.h):
+  // each sphere's bonds (sleeping ice's own lists when it sleeps, which never changes its
+  // bonds' indices; otherwise these, built again whenever the window moves) and c_ref, taken
+  // from the cover as it starts.
+  bool use_shield = false;
+  BondsOf water_bonds;
+  DragShield shield;
   // Sleeping ice (sim/sleep.h): in use with run.sleep in a scene with a ship.
   bool use_sleep = false;
   SleepRules sleep_rules;

@@ -84,8 +84,8 @@ bool disturbs(const Particles& P, int j, double v2) {
 // Calls f(k) for every bonded and listed contact neighbour k of p.
 template <class F>
 void for_each_neighbour(const Bonds& B, const PairList& L, const SleepState& s, int p, F&& f) {
-  for (int e = s.bond_start[p]; e < s.bond_start[p + 1]; ++e) {
-    const int b = s.bond_of[e];
+  for (int e = s.bonds.start[p]; e < s.bonds.start[p + 1]; ++e) {
+    const int b = s.bonds.bond[e];
     f(B.i[b] == p ? B.j[b] : B.i[b]);
   }
   if (L.incidence.start.empty()) return;
@@ -102,13 +102,8 @@ void init_sleep(SleepState& s, const Bonds& B, int n) {
   s.resting.assign(n, 0);
   s.wake.assign(n, 0);
   s.quiet.assign(n, 0);
-  s.bond_start.assign(n + 1, 0);
+  s.bonds.build(B, n);
   const int nb = B.size();
-  for (int b = 0; b < nb; ++b) ++s.bond_start[B.i[b] + 1], ++s.bond_start[B.j[b] + 1];
-  for (int p = 0; p < n; ++p) s.bond_start[p + 1] += s.bond_start[p];
-  s.bond_of.assign(2 * static_cast<size_t>(nb), 0);
-  std::vector<int32_t> fill(s.bond_start.begin(), s.bond_start.end() - 1);
-  for (int b = 0; b < nb; ++b) s.bond_of[fill[B.i[b]]++] = b, s.bond_of[fill[B.j[b]]++] = b;
   const size_t runs = static_cast<size_t>((nb + kRestingRun - 1) / kRestingRun);
   s.run_rests.assign(runs, 0);
   s.run_energy.assign(runs, 0);
@@ -174,8 +169,8 @@ RestChange mark_fringe(const Bonds& B, const PairList& L, SleepState& s) {
       grew = true;  // its runs may rest now: marked again in full below
       continue;
     }
-    for (int e = s.bond_start[i]; e < s.bond_start[i + 1]; ++e) {  // its bonds' runs move
-      uint8_t& run = s.run_rests[s.bond_of[e] / kRestingRun];
+    for (int e = s.bonds.start[i]; e < s.bonds.start[i + 1]; ++e) {  // its bonds' runs move
+      uint8_t& run = s.run_rests[s.bonds.bond[e] / kRestingRun];
 #pragma omp atomic write
       run = 0;
     }
@@ -279,8 +274,8 @@ double sleep_pass(Particles& P, const Bonds& B, const SleepRules& r, const ShipP
       quiet =
           norm2(P.force[i]) < (m * a) * (m * a) && norm2(P.torque[i]) * ri * ri < (I * a) * (I * a);
     }
-    for (int e = s.bond_start[i]; quiet && e < s.bond_start[i + 1]; ++e) {
-      const int b = s.bond_of[e];
+    for (int e = s.bonds.start[i]; quiet && e < s.bonds.start[i + 1]; ++e) {
+      const int b = s.bonds.bond[e];
       const int k = B.i[b] == i ? B.j[b] : B.i[b];
       quiet = B.state[b] == kIntact && P.broken[k] == 0;
     }

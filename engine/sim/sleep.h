@@ -83,8 +83,7 @@ struct SleepState {
   std::vector<uint8_t> resting;     // 1 = asleep, and so is every neighbour: no force work     n
   std::vector<uint8_t> wake;        // scratch of the wake pass and mark_fringe (all 0 between) n
   std::vector<uint16_t> quiet;      // consecutive sleep checks it passed                     n
-  std::vector<int32_t> bond_start;  // bonds of particle p: [bond_start[p], bond_start[p+1])  n + 1
-  std::vector<int32_t> bond_of;     // bond index                                             2 nb
+  BondsOf bonds;                    // each sphere's bonds (core/state.h)             n + 1, 2 nb
   std::vector<int32_t> awake_list;  // the awake spheres, ascending (list_awake)               <= n
   std::vector<int32_t> force_list;  // the spheres not resting, ascending (mark_fringe)         <= n
   std::vector<uint8_t> run_rests;   // per run of kRestingRun bonds: 1 = wholly at rest        runs

@@ -1,4 +1,6 @@
 #!/bin/sh
+# Measured before stop 34 with a lone sphere's drag on every sphere: water.drag_shielding =
+# false reproduces them (run-shield.sh runs the shielded drag, the default since).
 # The resolution study again on a cover 70 m wide (ice.width = 70, the side bands 24 m from the
 # hull's side instead of 14 m, about 2 l_c at h = 1.0 m), to take the two-layer runs' tearing
 # at the side bands out of the comparison, and with energy.csv's dissipation by mechanism
@@ -9,7 +11,7 @@ set -e
 out=out/res-h1
 scene=assets/scenes/thickness-series-5kn.toml
 mkdir -p "$out"
-run() { name=$1; shift; build/app/icedem run "$scene" --set ice.thickness=1.0 --set ice.width=70 "$@" --threads 1 --quiet --out "$out/$name"; }
+run() { name=$1; shift; build/app/icedem run "$scene" --set ice.thickness=1.0 --set water.drag_shielding=false --set ice.width=70 "$@" --threads 1 --quiet --out "$out/$name"; }
 run random-1-w70
 run cubic-1-w70 --set ice.packing=cubic --set ice.layers=1
 run hcp-1-w70 --set ice.packing=hcp --set ice.layers=1

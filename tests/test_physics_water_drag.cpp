@@ -1,0 +1,138 @@
+// The water's drag on a piece of ice (model/water_model.h, water.drag_shielding): a sphere has
+// drag on the faces its bonded neighbours leave open, so a piece's drag is its surface's and
+// does not depend on the spheres it is cut into.
+//
+// Closed forms, for a plate L x W x h of the simple cubic lattice on n layers (sphere diameter
+// d = h / n, L / d by W / d spheres per layer), wholly submerged, moving at U relative to the
+// water, each open sphere carrying a lone sphere's drag D_1 = 1/2 rho_w C_d pi (d / 2)^2 U^2:
+//   along x:        the W / d spheres of each layer's front face are open (their neighbours lie
+//                   across the flow or behind): F = n (W / d) D_1 = 1/2 rho_w C_d (pi / 4) W h U^2;
+//   at 45 deg:      the front faces' spheres turn half their face to the flow (cos^2 45 = 1/2),
+//                   the front corner all of it: per layer (L / d + W / d) / 2 open spheres, so
+//                   F = 1/2 rho_w C_d (pi / 8) (L + W) h U^2;
+//   down (heave):   the bottom layer is open: F = 1/2 rho_w C_d (pi / 4) L W U^2.
+// None depends on n. Without shielding every sphere has D_1, and the drag along x is
+// (L / d)(W / d) n D_1 = 1/2 rho_w C_d (pi / 4) L W n U^2: n times one layer's, and in
+// proportion to the plate's length, where a flat plate's form drag is its front's.
+// The sums are exact on the lattice (the only rounding is the floating-point sum's), so the
+// tolerance is 1e-9 of the force.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/params.h"
+#include "core/state.h"
+#include "geometry/ice_cover.h"
+#include "model/water_model.h"
+
+namespace icedem::test {
+namespace {
+
+constexpr double kL = 6, kW = 4, kH = 1;  // m, the plate
+constexpr double kU = 0.8;                // m/s, its speed through the water
+
+struct Plate {
+  Params p;
+  Particles P;
+  Bonds B;
+  BondsOf of;
+  DragShield shield;
+  Plate(const char* packing, int layers) {
+    p.ice.length = kL, p.ice.width = kW, p.ice.thickness = kH;
+    p.ice.particle_diameter = kH / layers, p.ice.layers = layers, p.ice.packing = packing;
+    build_ice_cover(p, P, B);
+    for (Vec3& x : P.pos) x.z -= 10 * kH;  // wholly under water: every cell's fraction is 1
+    of.build(B, P.size());
+    shield = {&B, &of, 1 / shield_reference(P, B, of)};
+  }
+  // The water's force on the plate moving as a rigid body at `u` (no gravity: no buoyancy).
+  Vec3 drag(const Vec3& u, bool shielded = true) {
+    for (int i = 0; i < P.size(); ++i) P.vel[i] = u, P.omega[i] = {}, P.force[i] = P.torque[i] = {};
+    water_forces(P, p.water, 0, 1e-3, {}, nullptr, shielded ? &shield : nullptr);
+    Vec3 f{};
+    for (const Vec3& fi : P.force) f += fi;
+    return f;
+  }
+  double d1() const {  // a lone sphere's drag at kU (N)
+    const double r = P.radius[0];
+    return 0.5 * p.water.density * p.water.drag_coefficient * kPi * r * r * kU * kU;
+  }
+};
+
+double form(double area) {  // 1/2 rho_w C_d area U^2 with the defaults (N)
+  const WaterParams w;
+  return 0.5 * w.density * w.drag_coefficient * area * kU * kU;
+}
+
+TEST(PhysicsWaterDrag, ALoneSphereHasASpheresDrag) {
+  Plate lone("cubic", 1);
+  lone.B.state.assign(lone.B.size(), kBroken);  // every bond broken: each sphere stands alone
+  const Vec3 f = lone.drag({kU, 0, 0});
+  EXPECT_NEAR(f.x, -lone.P.size() * lone.d1(), 1e-9 * lone.P.size() * lone.d1());
+  EXPECT_NEAR(f.x, lone.drag({kU, 0, 0}, false).x, 1e-9 * std::abs(f.x));
+}
+
+TEST(PhysicsWaterDrag, ACubicPlatesDragIsItsFrontsOnOneTwoAndFourLayers) {
+  for (int n : {1, 2, 4}) {
+    SCOPED_TRACE(n);
+    Plate plate("cubic", n);
+    const double along = form(kPi / 4 * kW * kH), diagonal = form(kPi / 8 * (kL + kW) * kH);
+    const double heave = form(kPi / 4 * kL * kW);
+    const Vec3 fx = plate.drag({kU, 0, 0});
+    EXPECT_NEAR(fx.x, -along, 1e-9 * along);
+    EXPECT_NEAR(fx.y, 0, 1e-9 * along);
+    const double c = kU / std::sqrt(2.0);
+    const Vec3 fd = plate.drag({c, c, 0});
+    EXPECT_NEAR(std::hypot(fd.x, fd.y), diagonal, 1e-9 * diagonal);
+    EXPECT_NEAR(fd.x, fd.y, 1e-9 * diagonal);  // against the motion
+    const Vec3 fz = plate.drag({0, 0, -kU});
+    EXPECT_NEAR(fz.z, heave, 1e-9 * heave);
+    // The lone spheres' drag: n times one layer's, and the plate's length in it.
+    const double unshielded = form(kPi / 4 * kL * kW * n);
+    EXPECT_NEAR(plate.drag({kU, 0, 0}, false).x, -unshielded, 1e-9 * unshielded);
+  }
+}
+
+TEST(PhysicsWaterDrag, ACrackOpensTheFaceItParts) {
+  Plate plate("cubic", 2);
+  const double whole = -plate.drag({kU, 0, 0}).x;
+  // Break every bond across x = L / 2: two plates, each with its own front.
+  int cut = 0;
+  for (int b = 0; b < plate.B.size(); ++b) {
+    const double xi = plate.P.pos[plate.B.i[b]].x, xj = plate.P.pos[plate.B.j[b]].x;
+    if ((xi - kL / 2) * (xj - kL / 2) < 0) plate.B.state[b] = kBroken, ++cut;
+  }
+  ASSERT_EQ(cut, 2 * static_cast<int>(kW / (kH / 2)));  // the 8 spheres of each layer's row
+  EXPECT_NEAR(-plate.drag({kU, 0, 0}).x, 2 * whole, 1e-9 * whole);
+  // Along y the crack parts nothing: the fronts are the same spheres.
+  const double side = -plate.drag({0, kU, 0}).y;
+  EXPECT_NEAR(side, form(kPi / 4 * kL * kH), 1e-9 * side);
+}
+
+// The hexagonal close packing: its layers are triangular, each sphere bonded to six in its
+// layer (whose squared cosines sum to 1.5 against any flow in the plane: c_ref) and three above
+// and three below. On 2, 3 and 4 layers a plate's drag per metre of its front must be the
+// cubic plate's, 1/2 rho_w C_d (pi / 4) h U^2, the same piece's whatever its spheres. Not
+// exactly: the staggered rows leave the spheres of the faces along the flow a sliver of open
+// face (a share of order d, so falling with the layers), and the front holds whole rows. The
+// measured drag is 132, 129 and 127 N/m against the cubic 129 N/m (2.4 %), and 128-135 N/m on
+// plates up to 20 x 13 m (4.7 %); the bound 6 %. (One layer,
+// of spheres of diameter h, staggers its front differently: 1.4 times the drag along x. The
+// README says so; not asserted.)
+TEST(PhysicsWaterDrag, AnHcpPlatesDragPerMetreOfFrontIsTheCubicPlatesOnTwoToFourLayers) {
+  const double per_metre = form(kPi / 4 * kH);  // N/m, the cubic plate's
+  for (int n : {2, 3, 4}) {
+    SCOPED_TRACE(n);
+    Plate plate("hcp", n);
+    EXPECT_NEAR(1 / plate.shield.inv_reference, 1.5, 1e-12);
+    double lo = 1e9, hi = -1e9;  // the front's extent across the flow (m)
+    for (int i = 0; i < plate.P.size(); ++i)
+      lo = std::min(lo, plate.P.pos[i].y - plate.P.radius[i]),
+      hi = std::max(hi, plate.P.pos[i].y + plate.P.radius[i]);
+    EXPECT_NEAR(-plate.drag({kU, 0, 0}).x / (hi - lo), per_metre, 0.06 * per_metre);
+  }
+}
+
+}  // namespace
+}  // namespace icedem::test
