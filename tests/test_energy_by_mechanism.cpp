@@ -33,8 +33,7 @@ TEST(EnergyByMechanism, AShipRunBooksEveryJouleDissipatedToOneMechanism) {
   ASSERT_GT(e.rows.size(), 10u);
   const size_t total = e.col("dissipated");
   std::vector<size_t> cols;
-  for (int k = 0; k < kLossKinds; ++k)
-    cols.push_back(e.col(std::string("dissipated_") + loss_name(static_cast<Loss>(k))));
+  for (int k = 0; k < kLossKinds; ++k) cols.push_back(e.col(loss_key(k)));
   // energy.csv writes 9 significant digits: each of the ten parts is within 5e-9 of itself,
   // and none is larger than the total, so their sum is the total's within 1e-7 of it.
   for (size_t r = 0; r < e.rows.size(); ++r) {
@@ -71,13 +70,12 @@ TEST(EnergyByMechanism, AShipRunBooksEveryJouleDissipatedToOneMechanism) {
   ASSERT_GT(hull, 0.0);
   EXPECT_NEAR(hull + win, stored + diss, 0.01 * hull);
   double sum = 0;
-  for (int k = 0; k < kLossKinds; ++k)
-    sum += double(pw[std::string("dissipated_") + loss_name(static_cast<Loss>(k))]);
+  for (int k = 0; k < kLossKinds; ++k) sum += double(pw[loss_key(k)]);
   EXPECT_NEAR(sum, diss, 1e-9 * std::abs(diss));
   std::printf("  steady stage: hull %.1f W = stored %.1f W + dissipated %.1f W (window %.1f W)\n",
               hull, stored, diss, win);
   for (int k = 0; k < kLossKinds; ++k) {
-    const std::string key = std::string("dissipated_") + loss_name(static_cast<Loss>(k));
+    const std::string key = loss_key(k);
     std::printf("    %-26s %9.1f W\n", key.c_str(), double(pw[key]));
   }
   // The report shows the same table, a row per mechanism.

@@ -326,8 +326,7 @@ void run_section(Page& pg, const fs::path& dir, const std::vector<double>& snaps
     std::vector<std::pair<std::string, std::string>> rows = {
         {"stored", "stored (kinetic, elastic, potential: pieces pushed under and lifted)"}};
     for (int k = 0; k < kLossKinds; ++k) {
-      const std::string name = loss_name(static_cast<Loss>(k));
-      rows.push_back({"dissipated_" + name, "dissipated: " + name});
+      rows.push_back({loss_key(k), std::string("dissipated: ") + loss_name(static_cast<Loss>(k))});
     }
     rows.push_back({"window_exchange", "brought in by the moving window (an input)"});
     for (const auto& [key, label] : rows) {

@@ -110,8 +110,7 @@ RunRecorder::RunRecorder(const std::string& dir, const Simulation& sim, bool res
                "buoyancy,hull_work,"
                "dissipated,window_exchange,"
                "balance_error");
-  for (int k = 0; k < kLossKinds; ++k)
-    std::fprintf(energy_, ",dissipated_%s", loss_name(static_cast<Loss>(k)));
+  for (int k = 0; k < kLossKinds; ++k) std::fprintf(energy_, ",%s", loss_key(k).c_str());
   std::fputc('\n', energy_);
   check(forces_, "forces.csv");
 }
@@ -424,8 +423,7 @@ void RunRecorder::finish(const Simulation& sim, bool complete, const std::string
       pw["window_exchange"] = (e1.window_exchange - e0.window_exchange) * inv;
       pw["dissipated"] = (e1.dissipated - e0.dissipated) * inv;
       for (int k = 0; k < kLossKinds; ++k)
-        pw[std::string("dissipated_") + loss_name(static_cast<Loss>(k))] =
-            (e1.dissipated_by[k] - e0.dissipated_by[k]) * inv;
+        pw[loss_key(k)] = (e1.dissipated_by[k] - e0.dissipated_by[k]) * inv;
     }
     j["steady_power_w"] = pw;
   }

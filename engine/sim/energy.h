@@ -2,6 +2,7 @@
 // per part of the step, how well that part kept its own books step by step, so that a jump of
 // the balance can be traced to the part it came from (issue 17).
 #pragma once
+#include <string>
 
 namespace icedem {
 
@@ -37,6 +38,11 @@ inline const char* loss_name(Loss k) {
       "bond_fracture", "bond_damping",  "contact_damping", "contact_friction", "hull_damping",
       "hull_friction", "hull_crushing", "water",           "boundary",         "rest"};
   return names[static_cast<int>(k)];
+}
+// The column of energy.csv and the key of summary.json's steady_power_w that carry mechanism k:
+// "dissipated_" and its name.
+inline std::string loss_key(int k) {
+  return std::string("dissipated_") + loss_name(static_cast<Loss>(k));
 }
 
 // Energy ledger (J).
