@@ -10,15 +10,16 @@ namespace icedem {
 
 namespace {
 
-// sum_j max(0, n_ij . u)^2 over sphere i's unbroken bonds, for a unit vector u.
+// sum_j max(0, n_ij . u)^2 over sphere i's unbroken bonds, for a unit vector u. Branch-free in
+// the bond's state and the sign of n . u (both are as good as random).
 double bond_cover(const Particles& P, const Bonds& B, const BondsOf& of, int i, const Vec3& u) {
   double c = 0;
+  const Vec3 xi = P.pos[i];
   for (int e = of.start[i]; e < of.start[i + 1]; ++e) {
     const int b = of.bond[e];
-    if (B.state[b] == kBroken) continue;
-    const Vec3 d = P.pos[B.i[b] == i ? B.j[b] : B.i[b]] - P.pos[i];
-    const double du = dot(d, u);
-    if (du > 0) c += du * du / norm2(d);
+    const Vec3 d = P.pos[B.i[b] ^ B.j[b] ^ i] - xi;  // to the bond's other end
+    const double du = std::max(0.0, dot(d, u));
+    c += (B.state[b] != kBroken ? du * du : 0.0) / norm2(d);
   }
   return c;
 }

@@ -15,9 +15,18 @@ run cubic-1-w70-sh --set ice.packing=cubic --set ice.layers=1
 run hcp-1-w70-sh --set ice.packing=hcp --set ice.layers=1
 run cubic-2-w70-sh --set ice.packing=cubic --set ice.layers=2
 run hcp-2-w70-sh --set ice.packing=hcp --set ice.layers=2
-for r in random-1-w70-sh cubic-1-w70-sh hcp-1-w70-sh cubic-2-w70-sh hcp-2-w70-sh; do
+# The random layer's realisations 2 and 3, with the shielded drag and without (seed 1 without
+# is run-w70.sh's random-1-w70): is the shielded seed 1's side jam the drag's, or the draw's?
+for s in 2 3; do
+  run random-1-w70-s$s-sh --set ice.seed=$s
+  run random-1-w70-s$s --set ice.seed=$s --set water.drag_shielding=false
+done
+for r in random-1-w70-sh cubic-1-w70-sh hcp-1-w70-sh cubic-2-w70-sh hcp-2-w70-sh random-1-w70-s2-sh \
+  random-1-w70-s2 random-1-w70-s3-sh random-1-w70-s3; do
   mkdir -p doc/results/resolution-h1/$r
   cp "$out/$r/summary.json" "$out/$r/forces.csv" "$out/$r/energy.csv" doc/results/resolution-h1/$r/
 done
 python3 doc/results/resolution-h1/table.py random-1-w70-sh=$out/random-1-w70-sh cubic-1-w70-sh=$out/cubic-1-w70-sh \
-  hcp-1-w70-sh=$out/hcp-1-w70-sh cubic-2-w70-sh=$out/cubic-2-w70-sh hcp-2-w70-sh=$out/hcp-2-w70-sh
+  hcp-1-w70-sh=$out/hcp-1-w70-sh cubic-2-w70-sh=$out/cubic-2-w70-sh hcp-2-w70-sh=$out/hcp-2-w70-sh \
+  random-1-w70-s2-sh=$out/random-1-w70-s2-sh random-1-w70-s2=$out/random-1-w70-s2 \
+  random-1-w70-s3-sh=$out/random-1-w70-s3-sh random-1-w70-s3=$out/random-1-w70-s3
