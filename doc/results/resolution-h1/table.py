@@ -49,7 +49,7 @@ def main():
 def power_table():
     keys = ["stored", "dissipated_bond_fracture", "dissipated_bond_damping", "dissipated_contact_damping",
             "dissipated_contact_friction", "dissipated_hull_damping", "dissipated_hull_friction",
-            "dissipated_water", "dissipated_boundary", "dissipated_rest"]
+            "dissipated_hull_crushing", "dissipated_water", "dissipated_boundary", "dissipated_rest"]
     runs = []
     for arg in sys.argv[1:]:
         name, run = arg.split("=", 1)
