@@ -94,14 +94,14 @@ void Bonds::resize(int nb) {
   block_start.clear();
 }
 
-void BondsOf::build(const Bonds& B, int n) {
-  const int nb = B.size();
+void BondsOf::build(const std::vector<int32_t>& bi, const std::vector<int32_t>& bj, int n) {
+  const int nb = static_cast<int>(bi.size());
   start.assign(n + 1, 0);
-  for (int b = 0; b < nb; ++b) ++start[B.i[b] + 1], ++start[B.j[b] + 1];
+  for (int b = 0; b < nb; ++b) ++start[bi[b] + 1], ++start[bj[b] + 1];
   for (int p = 0; p < n; ++p) start[p + 1] += start[p];
   bond.assign(2 * static_cast<size_t>(nb), 0);
   std::vector<int32_t> fill(start.begin(), start.end() - 1);
-  for (int b = 0; b < nb; ++b) bond[fill[B.i[b]]++] = b, bond[fill[B.j[b]]++] = b;
+  for (int b = 0; b < nb; ++b) bond[fill[bi[b]]++] = b, bond[fill[bj[b]]++] = b;
 }
 
 }  // namespace icedem

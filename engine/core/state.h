@@ -160,13 +160,15 @@ struct Incidence {
 
 // Each particle's bonds in CSR form: particle p's are bond[start[p]] .. bond[start[p+1] - 1],
 // every bond listed at both its ends, broken ones too (they keep their index; read B.state).
-// Built between steps (build), when the bonds or the particle count change.
+// Built between steps (build), when the bonds or the particle count change; from any list of
+// pairs (i[b], j[b]), b < nb, over particles 0 .. n - 1 (the moving window's tile lists its own).
 // (a table of type, name, meaning (unit) and length: kept as aligned by hand)
 // clang-format off
 struct BondsOf {
   std::vector<int32_t> start;     // n + 1
   std::vector<int32_t> bond;      // bond index                                    2 nb
-  void build(const Bonds& B, int n);
+  void build(const std::vector<int32_t>& i, const std::vector<int32_t>& j, int n);
+  void build(const Bonds& B, int n) { build(B.i, B.j, n); }
 };
 // clang-format on
 

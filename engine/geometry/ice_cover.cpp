@@ -142,12 +142,7 @@ IceCover build_ice_cover(const Params& p, Particles& P, Bonds& B, IceTile* tile)
   double dmax = 0;
   for (double r : P.radius) dmax = std::max(dmax, 2 * r);
   T.reach = std::max(longest, dmax) + dmax;
-  T.bond_start.assign(n + 1, 0);
-  for (int t = 0; t < ntb; ++t) ++T.bond_start[T.bi[t] + 1], ++T.bond_start[T.bj[t] + 1];
-  for (int k = 0; k < n; ++k) T.bond_start[k + 1] += T.bond_start[k];
-  T.bond_of.assign(2 * static_cast<size_t>(ntb), 0);
-  std::vector<int32_t> fill(T.bond_start.begin(), T.bond_start.end() - 1);
-  for (int t = 0; t < ntb; ++t) T.bond_of[fill[T.bi[t]]++] = t, T.bond_of[fill[T.bj[t]]++] = t;
+  T.pairs_of.build(T.bi, T.bj, n);
   B = bonded ? make_bonds(P, inside, p.bond) : Bonds{};
   for (size_t b = 0; b < inside_pair.size(); ++b) B.type[b] = inside_pair[b];
   P.tile.resize(n);

@@ -40,7 +40,7 @@ struct IceTile {
   std::vector<uint32_t> type;     // the pair's bond type (set by the simulation)   ntb
   std::vector<BondType> types;    // the bond types of every pair
   Bonds creation;                 // the pairs' creation parameters, until the types are made
-  std::vector<int32_t> bond_start, bond_of;  // CSR: the pairs of each tile sphere   nt + 1, 2 ntb
+  BondsOf pairs_of;               // each tile sphere's pairs (core/state.h)   nt + 1, 2 ntb
   double period = 0;              // m, along x
   double band = 0;                // m, depth of the resisting band
   double reach = 0;               // m, the longest bond's centre distance plus a margin

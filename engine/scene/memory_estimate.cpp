@@ -62,7 +62,7 @@ double bytes_per_particle(const Params& p) {
   // The moving window: Particles::tile (i32), and the period's own copy of each sphere (IceTile:
   // pos, u, radius, mass, inertia, volume, cell_height, side) counted per sphere of the cover.
   if (p.ship.enabled && p.window.enabled) b += kI + kV + 6 * kD + kU8;
-  if (sleep_applies(p))  // SleepState: asleep, resting, wake (u8), quiet (u16), bond_start,
+  if (sleep_applies(p))  // SleepState: asleep, resting, wake (u8), quiet (u16), bonds.start,
     b += 3 * kU8 + 2.0 + 3 * kI + kD;  // awake_list, force_list (i32); the buoyancy potential
   else if (drag_lists_bonds(p))
     b += kI;  // the water's shielding lists each sphere's bonds: BondsOf::start (i32)

@@ -77,8 +77,8 @@ int grow_front(const IceTile& T, WindowState& w, Particles& P, Bonds& B, double 
   for (int a = 0; a < added; ++a) {
     const auto [k, c] = fresh[a];
     const int p = n0 + a;
-    for (int e = T.bond_start[k]; e < T.bond_start[k + 1]; ++e) {
-      const int t = T.bond_of[e], other = T.bi[t] == k ? T.bj[t] : T.bi[t];
+    for (int e = T.pairs_of.start[k]; e < T.pairs_of.start[k + 1]; ++e) {
+      const int t = T.pairs_of.bond[e], other = T.bi[t] == k ? T.bj[t] : T.bi[t];
       // A wrapping pair's end of lower x is in the next period.
       const int c_other = !T.wraps[t] ? c : (T.u[k] > T.u[other] ? c + 1 : c - 1);
       const int q = find(other, c_other);
