@@ -25,6 +25,7 @@
 #include "core/state.h"
 #include "geometry/ice_cover.h"
 #include "model/water_model.h"
+#include "sim/simulation.h"
 
 namespace icedem::test {
 namespace {
@@ -132,6 +133,37 @@ TEST(PhysicsWaterDrag, AnHcpPlatesDragPerMetreOfFrontIsTheCubicPlatesOnTwoToFour
       hi = std::max(hi, plate.P.pos[i].y + plate.P.radius[i]);
     EXPECT_NEAR(-plate.drag({kU, 0, 0}).x / (hi - lo), per_metre, 0.06 * per_metre);
   }
+}
+
+// Through a run: a floating cover of two cubic layers at rest in a current along x. Its first
+// step's forces hold no bond or contact force in sum (both come in equal and opposite pairs, and
+// at rest the bonds are unstrained and the spheres just touch), so the x force sums the drag.
+// Every column of spheres through the thickness has the same submerged fractions, so with the
+// shielding the drag is the upstream face's columns', without it every column's: their ratio is
+// the upstream face's spheres over all of them, 1 / nx, to rounding. The run reports c_ref = 1.
+TEST(PhysicsWaterDrag, AFloatingCoverInACurrentFeelsItsUpstreamFaceOnly) {
+  Params p;
+  p.ship.enabled = false, p.boundary.enabled = false;
+  p.ice.length = kL, p.ice.width = kW, p.ice.thickness = kH, p.ice.particle_diameter = kH / 2;
+  p.ice.layers = 2, p.ice.packing = "cubic";
+  p.water.current_x = 0.5;  // m/s
+  double fx[2] = {}, front = 0, all = 0;
+  for (bool shielded : {true, false}) {
+    p.water.drag_shielding = shielded;
+    const Simulation sim(p, nullptr);
+    EXPECT_NEAR(sim.drag_shield_reference(), shielded ? 1.0 : 0.0, 1e-12);
+    const Particles& P = sim.particles();
+    double x0 = P.pos[0].x;
+    for (const Vec3& x : P.pos) x0 = std::min(x0, x.x);
+    front = all = 0;
+    for (int i = 0; i < P.size(); ++i) {
+      fx[shielded ? 0 : 1] += P.force[i].x;
+      front += std::abs(P.pos[i].x - x0) < 1e-9, all += 1;
+    }
+  }
+  ASSERT_GT(fx[1], 0);  // the current pushes the cover downstream
+  EXPECT_NEAR(fx[0] / fx[1], front / all, 1e-9);
+  EXPECT_NEAR(front / all, 1 / (kL / (kH / 2)), 1e-12);  // 1 / nx: 12 columns along x
 }
 
 }  // namespace

@@ -10,16 +10,19 @@ namespace icedem {
 
 namespace {
 
-// sum_j max(0, n_ij . u)^2 over sphere i's unbroken bonds, for a unit vector u. Branch-free in
-// the bond's state and the sign of n . u (both are as good as random).
+// sum_j max(0, n_ij . u)^2 over sphere i's unbroken bonds, for a unit vector u; with kInPlane
+// only over the bonds within 30 deg of the plane z = const (the cover's layers as it is made).
+// Branch-free in the bond's state and the sign of n . u (both are as good as random).
+template <bool kInPlane = false>
 double bond_cover(const Particles& P, const Bonds& B, const BondsOf& of, int i, const Vec3& u) {
   double c = 0;
   const Vec3 xi = P.pos[i];
   for (int e = of.start[i]; e < of.start[i + 1]; ++e) {
     const int b = of.bond[e];
     const Vec3 d = P.pos[B.i[b] ^ B.j[b] ^ i] - xi;  // to the bond's other end
-    const double du = std::max(0.0, dot(d, u));
-    c += (B.state[b] != kBroken ? du * du : 0.0) / norm2(d);
+    const double du = std::max(0.0, dot(d, u)), d2 = norm2(d);
+    const bool counts = B.state[b] != kBroken && (!kInPlane || d.z * d.z < 0.25 * d2);
+    c += (counts ? du * du : 0.0) / d2;
   }
   return c;
 }
@@ -30,22 +33,13 @@ double shield_reference(const Particles& P, const Bonds& B, const BondsOf& of) {
   const int n = P.size();
   if (B.size() == 0 || n == 0) return 1;
   constexpr int kDirections = 24;
-  std::vector<double> cover(n);
+  std::vector<double> cover(n);  // each sphere's least in-plane cover over the directions
   for (int i = 0; i < n; ++i) {
-    double least = 0;
     for (int k = 0; k < kDirections; ++k) {
       const double a = 2 * kPi * k / kDirections;
-      const Vec3 u{std::cos(a), std::sin(a), 0};
-      double c = 0;  // the in-plane bonds' cover (the cover's layers lie in z = const at creation)
-      for (int e = of.start[i]; e < of.start[i + 1]; ++e) {
-        const int b = of.bond[e];
-        const Vec3 d = P.pos[B.i[b] == i ? B.j[b] : B.i[b]] - P.pos[i];
-        const double du = dot(d, u), d2 = norm2(d);
-        if (du > 0 && d.z * d.z < 0.25 * d2) c += du * du / d2;
-      }
-      least = k == 0 ? c : std::min(least, c);
+      const double c = bond_cover<true>(P, B, of, i, Vec3{std::cos(a), std::sin(a), 0});
+      cover[i] = k == 0 ? c : std::min(cover[i], c);
     }
-    cover[i] = least;
   }
   const size_t k = static_cast<size_t>(0.9 * (n - 1));
   std::nth_element(cover.begin(), cover.begin() + static_cast<long>(k), cover.end());

@@ -19,8 +19,8 @@ struct WaterStepResult {
 // of a lone sphere's drag, the sum over its unbroken bonds, n_ij the unit vector to j. The
 // squared cosine splits the drag among the faces as a flat face's pressure does (Newton's
 // sine-squared law); for the six neighbours of the cubic lattice the squares sum to 1 in every
-// direction. c_ref is what an interior sphere's bonds cover against a flow in the plane
-// (shield_reference): 1 on cubic, 1.5 on one hcp layer, 1.75-2 on more. So a sphere inside a
+// direction. c_ref is what an interior sphere's bonds in its layer cover against a flow in the
+// plane (shield_reference): 1 on cubic, 1.5 on hcp's triangular layers. So a sphere inside a
 // piece has no drag, one on its edge the share its open face turns to the flow, a lone one all
 // of it; and a piece's drag is its wetted surface's, the same on every resolution of the same
 // piece. Breaking a bond opens the face it joined.
@@ -30,9 +30,9 @@ struct DragShield {
   double inv_reference = 1;     // 1 / c_ref
 };
 
-// c_ref for a packing: each sphere's cover, as its mean over 24 directions in the plane, at the
-// 90th percentile over the spheres (the interior ones, in a cover much wider than a few
-// spheres); 1 when no sphere is bonded.
+// c_ref for a packing: each sphere's least cover by its in-plane bonds over 24 directions in
+// the plane, at the 90th percentile over the spheres (the interior ones, in a cover much wider
+// than a few spheres); 1 when no sphere is bonded. Exact for the lattices (1 and 1.5).
 double shield_reference(const Particles& P, const Bonds& B, const BondsOf& of);
 
 // Adds buoyancy rho_w g V_sub (up) of the ice each particle stands for (model/buoyancy.h), drag
