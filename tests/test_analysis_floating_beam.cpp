@@ -1,0 +1,159 @@
+// The continuum floating beam (analysis/floating_beam.h) against closed forms: Hetenyi's
+// semi-infinite floating beam when it is pressed slowly, the Euler-Bernoulli beam's edge
+// impedance when it is struck, and its own energy books. Each at two grid spacings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/floating_beam.h"
+
+using namespace icedem::analysis;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// The lab's 0.8 m sheet (E 2 GPa, sigma_f 0.5 MPa, rho_i 970 kg/m^3): l_c 9.8 m, Hetenyi's
+// beta 0.0737 1/m. Three half-waves of the deflection long (3 pi / beta = 128 m): the far end
+// then carries exp(-3 pi) = 8e-5 of the edge's deflection, a semi-infinite beam to that.
+FloatingBeamInput slow_edge(double dx) {
+  FloatingBeamInput in;
+  in.thickness_m = 0.8;
+  in.length_m = 3 * kPi / hetenyi_beta_per_m(in);
+  in.load_position_m = 0;  // Hetenyi's load is at the free edge
+  in.dx_m = dx;
+  // Slowly: the failure deflection w(0) = 2 P_f beta / (rho_w g b) = 0.18 m is reached after
+  // 36 s, about 20 periods of the beam's heave on the water (1.7 s), ramped over 3 of them
+  // (at half the speed the load and the crack move by under 1e-4).
+  in.speed_m_s = 0.005;
+  in.ramp_time_s = 5;
+  in.end_time_s = 200;
+  return in;
+}
+}  // namespace
+
+TEST(FloatingBeam, PressedSlowlyAtItsEdgeItFailsAtHetenyisLoadAndDistance) {
+  // Hetenyi: P_f = sigma_f b h^2 beta / 1.934 = 78.0 kN, first crack at pi / (4 beta) =
+  // 10.66 m. The grid's error in the load is O((beta dx)^2) (2e-4 at dx 0.2 m) and the
+  // shear's (Timoshenko against Hetenyi's Euler-Bernoulli beam) O((beta h)^2 E / (kappa G)),
+  // 1e-2: 1 %. The crack is at a node: within one spacing and 1 % of the closed form.
+  for (double dx : {0.4, 0.2}) {
+    const FloatingBeamInput in = slow_edge(dx);
+    const FloatingBeamResult r = drive_floating_beam(in);
+    ASSERT_TRUE(r.broke) << "dx " << dx;
+    EXPECT_NEAR(r.force_at_break_n / hetenyi_failure_load_n(in), 1.0, 0.01) << "dx " << dx;
+    EXPECT_NEAR(r.break_distance_m, hetenyi_crack_distance_m(in),
+                dx + 0.01 * hetenyi_crack_distance_m(in))
+        << "dx " << dx;
+  }
+}
+
+TEST(FloatingBeam, CrushingAtTheLoaderLeavesTheSlowFailureAndCrushesToTheCapsDepth) {
+  // Crushing caps the contact at sigma_c a delta; it changes how the load is applied, not what
+  // the beam carries: pressed slowly, it fails at Hetenyi's load as before. At that load the
+  // overlap is delta = P / (sigma_c a) (on the cap), all of it crushed but the contact
+  // spring's P / k: 78 kN / (2 MPa * pi * 6.4 m) = 1.94 mm, less 7.8 um. Within 1 %: the cap
+  // was last reached a step before. (Coarser grids than above: the crushing depth is a
+  // local book, and the load at dx 0.8 m, beta dx = 0.06, is within 4e-3 of the fine grid.)
+  for (double dx : {0.8, 0.4}) {
+    FloatingBeamInput in = slow_edge(dx);
+    in.crushing_strength_pa = 2e6;
+    in.crushing_area_per_depth_m = kPi * in.width_m;
+    const FloatingBeamResult r = drive_floating_beam(in);
+    ASSERT_TRUE(r.broke) << "dx " << dx;
+    EXPECT_NEAR(r.force_at_break_n / hetenyi_failure_load_n(in), 1.0, 0.01) << "dx " << dx;
+    const double cap = in.crushing_strength_pa * in.crushing_area_per_depth_m;
+    const double want =
+        r.force_at_break_n / cap - r.force_at_break_n / in.contact_stiffness_n_per_m;
+    EXPECT_NEAR(r.crushed_depth_m, want, 0.01 * want) << "dx " << dx;
+    EXPECT_GT(r.crushing_j, 0);
+  }
+}
+
+TEST(FloatingBeam, StruckAtItsEdgeItResistsAsTheEulerBernoulliBeamsImpedance) {
+  // A semi-infinite Euler-Bernoulli beam whose free edge is driven down at a constant v from
+  // rest needs F(t) = K v / sqrt(2 pi t), K = (E I)^(1/4) (rho A)^(3/4) (its edge impedance,
+  // (1 + i) K sqrt(omega) / 2, of a step): an impulse K v sqrt(2 t / pi). The water is left
+  // out here (it adds about 1 % by 20 ms at h 0.2 m). Timoshenko's beam differs by its shear
+  // (softer) and its sections' rotary inertia (heavier), each of order (h / l)^2, l =
+  // sqrt(t sqrt(E I / (rho A))) the deflected length: at t = 20 ms, l = 1.3 m = 6.4 h, 2.4 %.
+  // So the impulse is within 2.5 % of the closed form (measured: 0.15 % above it, the two
+  // nearly cancelling). The force itself rings as the loaded node rattles on the stiff
+  // contact; its impulse does not.
+  for (double dx : {0.02, 0.01}) {
+    FloatingBeamInput in;
+    in.thickness_m = 0.2, in.width_m = 1, in.length_m = 20, in.load_position_m = 0;
+    in.dx_m = dx;
+    in.speed_m_s = 0.1;
+    in.flexural_strength_pa = 1e12;  // elastic throughout
+    in.water_density = 0;            // no foundation: the beam alone
+    in.end_time_s = 0.02;
+    const FloatingBeamResult r = drive_floating_beam(in);
+    ASSERT_FALSE(r.broke);
+    const double impulse = r.loader_impulse_ns, t_end = static_cast<double>(r.steps) * r.dt_s;
+    const double b = in.width_m, h = in.thickness_m;
+    const double K = std::pow(in.youngs_modulus_pa * b * h * h * h / 12, 0.25) *
+                     std::pow(in.ice_density * b * h, 0.75);
+    const double want = K * in.speed_m_s * std::sqrt(2 * t_end / kPi);
+    EXPECT_NEAR(impulse / want, 1.0, 0.025) << "dx " << dx;
+  }
+}
+
+TEST(FloatingBeam, ItsEnergyBooksCloseWhenStruckAtABowsSpeed) {
+  // The loader's work (trapezoid over each step) = the beam's kinetic and elastic energy + the
+  // contact spring's + the crushing's dissipation. Velocity Verlet's energy error is
+  // O((omega dt)^2) of the energy in the fastest modes; the crushing's book is exact per step.
+  // Within 0.5 %, rigid and crushing, at two spacings.
+  for (double dx : {0.2, 0.1}) {
+    for (double crushing : {0.0, 2e6}) {
+      FloatingBeamInput in;
+      in.length_m = 60, in.dx_m = dx, in.speed_m_s = 1.5;
+      in.crushing_strength_pa = crushing;
+      in.crushing_area_per_depth_m = kPi * in.width_m;
+      const FloatingBeamResult r = drive_floating_beam(in);
+      ASSERT_TRUE(r.broke);
+      const double books = r.kinetic_j + r.elastic_j + r.crushing_j;
+      EXPECT_NEAR(books / r.loader_work_j, 1.0, 0.005) << "dx " << dx << " crushing " << crushing;
+    }
+  }
+}
+
+TEST(FloatingBeam, MetAtABowsSpeedItBreaksNearTheLoadAndMetSlowlyAtHetenyisDistance) {
+  // A rigid loader meeting the edge at v sends a stress of order rho c v into it (the section's
+  // impedance, c = sqrt(E / rho) = 1436 m/s): 1.4 MPa at 1 m/s, three times sigma_f, so the
+  // beam fails where it is struck. At 0.03 m/s that stress is 42 kPa, a twelfth of sigma_f,
+  // and it fails in bending, at Hetenyi's distance (within 5 %: the impact rings on the water).
+  for (double dx : {0.2, 0.1}) {
+    FloatingBeamInput in;
+    in.length_m = 1.5 * kPi / hetenyi_beta_per_m(in), in.dx_m = dx;
+    in.end_time_s = 20;
+    in.speed_m_s = 1;
+    const FloatingBeamResult fast = drive_floating_beam(in);
+    ASSERT_TRUE(fast.broke);
+    EXPECT_LE(fast.break_distance_m, 2 * in.thickness_m) << "dx " << dx;
+    in.speed_m_s = 0.03;
+    const FloatingBeamResult slow = drive_floating_beam(in);
+    ASSERT_TRUE(slow.broke);
+    EXPECT_NEAR(slow.break_distance_m, hetenyi_crack_distance_m(in),
+                0.05 * hetenyi_crack_distance_m(in))
+        << "dx " << dx;
+  }
+}
+
+TEST(FloatingBeam, RefusesABeamItCannotRunNamingTheInput) {
+  FloatingBeamInput in;
+  in.thickness_m = -1;
+  try {
+    drive_floating_beam(in);
+    FAIL() << "a negative thickness was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("thickness_m"), std::string::npos) << e.what();
+  }
+  in = FloatingBeamInput{};
+  in.load_position_m = 2 * in.length_m;
+  EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
+  in = FloatingBeamInput{};
+  in.crushing_strength_pa = 2e6;  // without its area
+  EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
+}
