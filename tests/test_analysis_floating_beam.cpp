@@ -100,21 +100,31 @@ TEST(FloatingBeam, StruckAtItsEdgeItResistsAsTheEulerBernoulliBeamsImpedance) {
   }
 }
 
-TEST(FloatingBeam, ItsEnergyBooksCloseWhenStruckAtABowsSpeed) {
+TEST(FloatingBeam, ItsEnergyBooksCloseStruckAtABowsSpeedOrPressedUnderWater) {
   // The loader's work (trapezoid over each step) = the beam's kinetic and elastic energy + the
   // contact spring's + the crushing's dissipation. Velocity Verlet's energy error is
   // O((omega dt)^2) of the energy in the fastest modes; the crushing's book is exact per step.
-  // Within 0.5 %, rigid and crushing, at two spacings.
+  // Within 0.5 %, rigid and crushing at a bow's speed, and at 0.1 m/s with the water's bounds,
+  // where the edge sinks 0.13 m, three times its 4.3 cm freeboard, before it breaks; at two
+  // spacings.
+  struct Case {
+    double speed, crushing;
+    bool flooding;
+  };
   for (double dx : {0.2, 0.1}) {
-    for (double crushing : {0.0, 2e6}) {
+    for (const Case& k : {Case{1.5, 0, false}, Case{1.5, 2e6, false}, Case{0.1, 0, true}}) {
       FloatingBeamInput in;
-      in.length_m = 60, in.dx_m = dx, in.speed_m_s = 1.5;
-      in.crushing_strength_pa = crushing;
+      in.length_m = 60, in.dx_m = dx, in.speed_m_s = k.speed, in.flooding = k.flooding;
+      in.crushing_strength_pa = k.crushing;
       in.crushing_area_per_depth_m = kPi * in.width_m;
       const FloatingBeamResult r = drive_floating_beam(in);
       ASSERT_TRUE(r.broke);
+      if (k.flooding) {
+        EXPECT_GT(r.loader_displacement_m, 2 * 0.8 * (1 - 970.0 / 1025));
+      }
       const double books = r.kinetic_j + r.elastic_j + r.crushing_j;
-      EXPECT_NEAR(books / r.loader_work_j, 1.0, 0.005) << "dx " << dx << " crushing " << crushing;
+      EXPECT_NEAR(books / r.loader_work_j, 1.0, 0.005)
+          << "dx " << dx << " speed " << k.speed << " crushing " << k.crushing;
     }
   }
 }

@@ -128,6 +128,38 @@ TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMome
   }
 }
 
+// Real ice, 970 kg/m^3, floods before it breaks: its edge sinks past the 3.2 cm freeboard, the
+// part pushed under stops adding buoyancy, and the crack moves out beyond Hetenyi's pi /
+// (4 beta). The continuum's beam with the same bounds on its buoyancy (analysis/floating_beam.h,
+// `flooding`), of the bending test's E and sigma_f, is the closed form's stand-in here; the lab
+// runs it beside the DEM when the scene gives the material. Quasi-statically (10 heave
+// periods), one cubic layer:
+// - the crack within 10 % of the continuum's (the lattice's against Hetenyi's, above: 0.99 of
+//   pi / (4 beta)), and beyond pi / (4 beta) by more than that, as the flooding moves it;
+// - the failure load within 10 % of the continuum's: the lattice's stiffness and failure load
+//   differ from Hetenyi's by +5 % and -5 % above, and the continuum's own grid by under 1 %;
+// - loaded slowly, the first bond past its strength is the one that breaks, within a spacing:
+//   the moment that starts its softening goes on growing through it.
+TEST(LabFloatingEdge, ARealIceEdgeFloodsAndBreaksWhereTheContinuumsFloodingBeamDoes) {
+  Params p = light_cubic(1);
+  p.ice.density = 970;
+  const LabResult bend = run(p, LabTest::kThreePointBending, 0);
+  p.ice.youngs_modulus = bend.modulus;
+  p.ice.flexural_strength = bend.strength;
+  const LabResult e = run(p, LabTest::kFloatingEdge, 0);
+  const double x_peak = 0.25 * kPi / hetenyi_beta(p, bend.modulus);
+  std::printf(
+      "[lab] floating edge, 970 kg/m^3: crack (first break) %.3g m, the continuum's flooding beam "
+      "%.3g m, pi/(4 beta) %.3g m; failure load %.4g N, the continuum's %.4g N\n",
+      e.first_break_distance, e.continuum_break_distance, x_peak, e.peak_force,
+      e.continuum_failure_load);
+  ASSERT_TRUE(std::isfinite(e.continuum_break_distance));
+  EXPECT_NEAR(e.first_break_distance, e.continuum_break_distance, 0.1 * e.continuum_break_distance);
+  EXPECT_GT(e.continuum_break_distance, 1.1 * x_peak);
+  EXPECT_NEAR(e.peak_force, e.continuum_failure_load, 0.1 * e.continuum_failure_load);
+  EXPECT_NEAR(e.first_damage_distance, e.first_break_distance, p.ice.particle_diameter);
+}
+
 }  // namespace icedem::test
 
 namespace icedem::test {

@@ -42,6 +42,8 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
     e["beta_from_shape_per_m"] = num(r.beta_shape);
     e["crack_distance_m"] = num(r.crack_distance);
     e["first_break_distance_m"] = num(r.first_break_distance);
+    e["first_damage_distance_m"] = num(r.first_damage_distance);
+    e["first_damage_time_s"] = num(r.first_damage_time);
     // The loader's nominal width: its spheres, of diameter h, reach about a particle beyond it.
     e["loader_width_m"] = o.loader_width > 0 ? std::min(o.loader_width, b) : b;
     // lab.json's youngs_modulus is E = 3 rho_w g / (beta^4 h^3), beta from the edge's
@@ -56,6 +58,24 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
       e["hetenyi"]["crack_distance_m"] = 0.25 * kPi / beta;
       if (p.ice.flexural_strength > 0)
         e["hetenyi"]["failure_load_n"] = p.ice.flexural_strength * b * h * h * beta / 1.934;
+    }
+    // The continuum's Timoshenko beam of the same size, material and loading (line loads on a
+    // scene that gives the material; lab/lab_test.h): rigid as the DEM's loader, and crushing
+    // as the hull's contact at wall.crushing_strength.
+    auto beam = [&](double at, double load, double when) {
+      nlohmann::json c;
+      c["first_break_distance_m"] = num(at);
+      c["failure_load_n"] = num(load);
+      c["break_time_s"] = num(when);
+      return c;
+    };
+    if (std::isfinite(r.continuum_break_distance))
+      e["continuum"] =
+          beam(r.continuum_break_distance, r.continuum_failure_load, r.continuum_break_time);
+    if (std::isfinite(r.crushing_break_distance)) {
+      e["continuum_crushing"] =
+          beam(r.crushing_break_distance, r.crushing_failure_load, r.crushing_break_time);
+      e["continuum_crushing"]["crushing_strength_pa"] = p.wall.crushing_strength;
     }
     j["floating_edge"] = e;
   }
@@ -226,8 +246,21 @@ int cmd_lab(int argc, char** argv) {
     std::printf(
         "floating edge: stiffness %.4g N/m (the modulus above is from it, as its 4th power), beta "
         "%.4g 1/m (shape %.4g); crack at %.3g m from the "
-        "load (first break %.3g m), Hetenyi's pi/(4 beta) %.3g m\n",
-        r.edge_stiffness, r.beta, r.beta_shape, r.crack_distance, r.first_break_distance, r.lever);
+        "load (first break %.3g m; first bond past its strength %.3g m, after %.3g s), Hetenyi's "
+        "pi/(4 beta) %.3g m\n",
+        r.edge_stiffness, r.beta, r.beta_shape, r.crack_distance, r.first_break_distance,
+        r.first_damage_distance, r.first_damage_time, r.lever);
+  if (std::isfinite(r.continuum_break_distance))
+    std::printf(
+        "the continuum's beam, same loading: first fails %.3g m from the load at %.4g kN after "
+        "%.3g s\n",
+        r.continuum_break_distance, r.continuum_failure_load / 1e3, r.continuum_break_time);
+  if (std::isfinite(r.crushing_break_distance))
+    std::printf(
+        "the continuum's beam, loader crushing at %.3g MPa: first fails %.3g m from the load at "
+        "%.4g kN after %.3g s\n",
+        p.wall.crushing_strength / 1e6, r.crushing_break_distance, r.crushing_failure_load / 1e3,
+        r.crushing_break_time);
   return app::kExitOk;
 }
 

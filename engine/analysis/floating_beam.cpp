@@ -56,6 +56,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   require_positive(in.dx_m, "dx_m");
   require_positive(in.end_time_s, "end_time_s");
   require_non_negative(in.sample_every_s, "sample_every_s");
+  require_non_negative(in.average_window_s, "average_window_s");
   if (!(in.poisson > -1 && in.poisson < 0.5))
     throw std::invalid_argument("floating beam: poisson must be in (-1, 0.5), got " +
                                 std::to_string(in.poisson));
@@ -95,6 +96,18 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   std::vector<double> psi(n_cells, 0), vpsi(n_cells, 0), fpsi(n_cells, 0);  // turn (rad), rate
   std::vector<double> gamma(n_cells, 0), kappa(nn, 0);  // shear strain; curvature at nodes
   const double kappa_fail = 2 * in.flexural_strength_pa / (E * h);  // 6 |E I k| / (b h^2) = sigma_f
+  // The foundation's extra buoyancy at deflection x (N per N/m of stiffness: a length, m),
+  // bounded by flooding and lifting out, and its energy.
+  const double freeboard = in.flooding && in.water_density > 0
+                               ? h * (1 - in.ice_density / in.water_density)
+                               : INFINITY,
+               draft = in.flooding && in.water_density > 0 ? h * in.ice_density / in.water_density
+                                                           : INFINITY;
+  auto buoyant = [&](double x) { return std::min(std::max(x, -draft), freeboard); };
+  auto buoyant_energy = [&](double x) {  // the integral of buoyant from 0 to x (m^2)
+    const double y = buoyant(x);
+    return 0.5 * y * y + y * (x - y);
+  };
   const double cap_per_depth = in.crushing_strength_pa * in.crushing_area_per_depth_m;  // N/m
 
   FloatingBeamResult res;
@@ -128,7 +141,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
     for (int i = 1; i < n_cells; ++i) kappa[i] = (psi[i] - psi[i - 1]) / dx;
     for (int i = 0; i < nn; ++i) {
       const double right = i < n_cells ? gamma[i] : 0, left = i > 0 ? gamma[i - 1] : 0;
-      fw[i] = kGA * (right - left) - kf[i] * w[i];
+      fw[i] = kGA * (right - left) - kf[i] * buoyant(w[i]);
     }
     for (int j = 0; j < n_cells; ++j) {
       const double k_left = j >= 1 ? kappa[j] : 0, k_right = j + 1 < n_cells ? kappa[j + 1] : 0;
@@ -139,7 +152,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
     double e = 0;
     for (int j = 0; j < n_cells; ++j) e += 0.5 * kGA * gamma[j] * gamma[j] * dx;
     for (int i = 1; i < n_cells; ++i) e += 0.5 * EI * kappa[i] * kappa[i] * dx;
-    for (int i = 0; i < nn; ++i) e += 0.5 * kf[i] * w[i] * w[i];
+    for (int i = 0; i < nn; ++i) e += kf[i] * buoyant_energy(w[i]);
     return e;
   };
 
@@ -147,6 +160,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   internal();
   double p = contact(s);
   double next_sample = 0;
+  double window_impulse = 0, window_start = 0;  // the current averaging window (N s, s)
   const long long max_steps = static_cast<long long>(std::ceil(in.end_time_s / dt));
   for (long long step = 0; step < max_steps; ++step) {
     for (int i = 0; i < nn; ++i) vw[i] += 0.5 * dt * (fw[i] + (i == load ? p : 0)) / m[i];
@@ -159,11 +173,16 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
     const double p_new = contact(s_new);
     res.loader_work_j += 0.5 * (p + p_new) * (s_new - s);  // trapezoid over the step
     res.loader_impulse_ns += 0.5 * (p + p_new) * dt;
+    window_impulse += 0.5 * (p + p_new) * dt;
     s = s_new, p = p_new;
     for (int i = 0; i < nn; ++i) vw[i] += 0.5 * dt * (fw[i] + (i == load ? p : 0)) / m[i];
     for (int j = 0; j < n_cells; ++j) vpsi[j] += 0.5 * dt * fpsi[j] / J;
     res.steps = step + 1;
     res.peak_force_n = std::max(res.peak_force_n, p);
+    if (in.average_window_s > 0 && t - window_start >= in.average_window_s) {
+      res.peak_mean_force_n = std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
+      window_impulse = 0, window_start = t;
+    }
     if (in.sample_every_s > 0 && t >= next_sample) {
       res.samples.push_back({t, p, w[load]});
       next_sample += in.sample_every_s;
@@ -174,6 +193,9 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
           (worst < 0 || std::abs(kappa[i]) > std::abs(kappa[worst])))
         worst = i;
     if (worst >= 0) {
+      if (in.average_window_s > 0 && t > window_start)  // the window the break cuts short
+        res.peak_mean_force_n =
+            std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
       res.broke = true;
       res.break_time_s = t;
       res.break_distance_m = std::abs(worst - load) * dx;

@@ -5,8 +5,9 @@
 // The beam is Timoshenko's (shear and rotary inertia kept: at a bow's speed the first crack
 // forms within a few thicknesses of the load, where Euler-Bernoulli's beam is too stiff), of
 // width b, thickness h, length L, free at both ends, on Hetenyi's Winkler foundation
-// rho_w g b per metre (the water's buoyancy; no added mass, no drag: the DEM's water has none
-// for vertical motion beyond its drag). Per metre of length:
+// rho_w g b per metre (the water's buoyancy, bounded where the section floods or lifts out
+// when `flooding` is set; no added mass, no drag: the DEM's water has none for vertical motion
+// beyond its drag). Per metre of length:
 //   rho A w_tt = (kappa G A (w_x - psi))_x - rho_w g b w + p        (w down, m)
 //   rho I psi_tt = (E I psi_x)_x + kappa G A (w_x - psi)              (psi the section's turn)
 // A = b h, I = b h^3 / 12, G = E / (2 (1 + nu)), kappa = 5/6.
@@ -54,18 +55,28 @@ struct FloatingBeamInput {
   double crushing_strength_pa = 0;          // sigma_c (Pa); 0 = a rigid loader
   double crushing_area_per_depth_m = 0;     // a: contact area per metre of overlap (m^2/m)
   double contact_stiffness_n_per_m = 1e10;  // the contact's spring below the crushing cap
-  double dx_m = 0.05;                       // the grid's spacing (m)
-  double end_time_s = 10;                   // stop here if the beam has not failed by then (s)
+  // The water's bounds: true = a section's buoyancy stops growing once its top is under water
+  // (deflection past the freeboard h (1 - rho_i / rho_w)) and stops falling once its bottom is
+  // out (lifted past the draft h rho_i / rho_w), as a sheet of floating cells does; false =
+  // Hetenyi's linear foundation at any deflection.
+  bool flooding = false;
+  double dx_m = 0.05;      // the grid's spacing (m)
+  double end_time_s = 10;  // stop here if the beam has not failed by then (s)
+  // The loader's force is also averaged over consecutive windows of this length (s; 0 = none):
+  // a measured load is a mean over its sampling time, and a rigid loader's force rings.
+  double average_window_s = 0;
   // Optional record: the loader's force every `sample_every_s` (0 = none).
   double sample_every_s = 0;
 };
 
 struct FloatingBeamResult {
   bool broke = false;
-  double break_time_s = 0;           // when 6 |M| / (b h^2) first reached sigma_f (s)
-  double break_distance_m = 0;       // that node's distance from the load (m)
-  double force_at_break_n = 0;       // the loader's force then (N)
-  double peak_force_n = 0;           // the loader's largest force up to the break (N)
+  double break_time_s = 0;      // when 6 |M| / (b h^2) first reached sigma_f (s)
+  double break_distance_m = 0;  // that node's distance from the load (m)
+  double force_at_break_n = 0;  // the loader's force then (N)
+  double peak_force_n = 0;      // the loader's largest force up to the break (N)
+  // The largest of its window means up to the break, the last window's cut short by it (N).
+  double peak_mean_force_n = 0;
   double loader_displacement_m = 0;  // the loader's travel at the break (m)
   double loader_impulse_ns = 0;      // the time integral of the loader's force (N s)
   double crushed_depth_m = 0;        // the overlap crushed away by then (m)

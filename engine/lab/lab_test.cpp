@@ -1,5 +1,7 @@
 #include "lab/lab_test.h"
 
+#include "analysis/floating_beam.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -537,6 +539,16 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     for (const Row& r : rows)
       for (int q : r.index) sim.set_velocity(q, r.dir * (speed * ramp));
     sim.step();
+    if (edge && !std::isfinite(res.first_damage_time)) {
+      const Bonds& Bd = sim.bonds();  // the most overloaded of the bonds past it this step
+      int worst = -1;
+      for (int e = 0; e < Bd.size(); ++e)
+        if (Bd.kappa[e] >= 1 && (worst < 0 || Bd.kappa[e] > Bd.kappa[worst])) worst = e;
+      if (worst >= 0) {
+        res.first_damage_time = sim.time();
+        res.first_damage_distance = 0.5 * (x0[Bd.i[worst]].x + x0[Bd.j[worst]].x) - g.load_x;
+      }
+    }
     disp += (o.test == LabTest::kCompression ? 2 : 1) * speed * ramp * sim.dt();
     const double f = load();
     f_sum += f;
@@ -648,6 +660,41 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     if (!xs.empty()) {
       std::sort(xs.begin(), xs.end());
       res.crack_distance = xs[xs.size() / 2];
+    }
+  }
+  if (edge && !(o.loader_width > 0 && o.loader_width < b) && scene.ice.youngs_modulus > 0 &&
+      scene.ice.flexural_strength > 0) {
+    // The continuum's beam under the same loading. Its grid: a quarter of the thickness or of
+    // a particle, whichever is finer (the first crack at a bow's speed forms a few of either
+    // from the load; halving it moves that distance by about one spacing, the slow one's by
+    // under 1 %). The rigid loader's contact: the DEM's, one sphere pair per particle across.
+    analysis::FloatingBeamInput fb;
+    fb.length_m = g.length, fb.width_m = b, fb.thickness_m = h;
+    fb.youngs_modulus_pa = scene.ice.youngs_modulus;
+    fb.flexural_strength_pa = scene.ice.flexural_strength;
+    fb.ice_density = rho, fb.water_density = rho_w, fb.gravity = grav;
+    fb.load_position_m = g.load_x;
+    fb.flooding = true;  // the DEM's cells flood and lift out
+    fb.speed_m_s = v, fb.ramp_time_s = ramp_time, fb.end_time_s = t_max;
+    fb.average_window_s = sample_every;  // the DEM's load is its mean over these windows
+    const double d = count_packing(spec).diameter;
+    fb.dx_m = 0.25 * std::min(h, d);
+    fb.contact_stiffness_n_per_m = scene.contact.kn * std::max(1.0, b / d);
+    const analysis::FloatingBeamResult rigid = analysis::drive_floating_beam(fb);
+    if (rigid.broke) {
+      res.continuum_break_distance = rigid.break_distance_m;
+      res.continuum_failure_load = rigid.peak_mean_force_n;
+      res.continuum_break_time = rigid.break_time_s;
+    }
+    if (scene.wall.crushing_strength > 0) {
+      fb.crushing_strength_pa = scene.wall.crushing_strength;
+      fb.crushing_area_per_depth_m = kPi * b;
+      const analysis::FloatingBeamResult crushing = analysis::drive_floating_beam(fb);
+      if (crushing.broke) {
+        res.crushing_break_distance = crushing.break_distance_m;
+        res.crushing_failure_load = crushing.peak_mean_force_n;
+        res.crushing_break_time = crushing.break_time_s;
+      }
     }
   }
   if (at_end) at_end(sim);
