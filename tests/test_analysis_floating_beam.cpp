@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -149,6 +150,29 @@ TEST(FloatingBeam, MetAtABowsSpeedItBreaksNearTheLoadAndMetSlowlyAtHetenyisDista
                 0.05 * hetenyi_crack_distance_m(in))
         << "dx " << dx;
   }
+}
+
+TEST(FloatingBeam, AtABowsSpeedTheCrushingBeamsBreakingLengthScalesWithItsThickness) {
+  // Met at v with a crushing contact, the force grows as sigma_c pi b v t and the moment spreads
+  // over the flexural diffusion length sqrt(t h c / sqrt(12)); it fails within 50 ms, long
+  // before the water counts (its period, 2 pi sqrt(rho_i h / (rho_w g)), is 1.5-2 s). Without
+  // gravity's length the problem has one length, h: on a grid of h / 4 and a beam 60 h long,
+  // twice the thickness breaks twice as far from the load. Within a spacing at the thinner
+  // (the crack sits at a node) and 5 % (the foundation's share, (omega0 t)^2 < 1e-3 in stress).
+  auto at = [](double h) {
+    FloatingBeamInput in;
+    in.thickness_m = h, in.width_m = 8 * h, in.length_m = 60 * h, in.load_position_m = 0.5 * h;
+    in.dx_m = 0.25 * h, in.speed_m_s = 1.485, in.end_time_s = 1;
+    in.crushing_strength_pa = 2e6, in.crushing_area_per_depth_m = kPi * in.width_m;
+    return drive_floating_beam(in);
+  };
+  const FloatingBeamResult thin = at(0.5), thick = at(1.0);
+  ASSERT_TRUE(thin.broke && thick.broke);
+  std::printf("[beam] crushing at 1.485 m/s: h 0.5 m breaks %.3g m out, h 1.0 m %.3g m\n",
+              thin.break_distance_m, thick.break_distance_m);
+  EXPECT_NEAR(thick.break_distance_m, 2 * thin.break_distance_m,
+              2 * 0.25 * 0.5 + 0.05 * thick.break_distance_m);
+  EXPECT_GT(thin.break_distance_m, 2 * 0.5);  // several thicknesses out, not at the load
 }
 
 TEST(FloatingBeam, RefusesABeamItCannotRunNamingTheInput) {
