@@ -76,12 +76,11 @@ TEST(FloatingBeam, StruckAtItsEdgeItResistsAsTheEulerBernoulliBeamsImpedance) {
   // A semi-infinite Euler-Bernoulli beam whose free edge is driven down at a constant v from
   // rest needs F(t) = K v / sqrt(2 pi t), K = (E I)^(1/4) (rho A)^(3/4) (its edge impedance,
   // (1 + i) K sqrt(omega) / 2, of a step): an impulse K v sqrt(2 t / pi). The water is left
-  // out here (it adds about 1 % by 20 ms at h 0.2 m). Timoshenko's beam differs by its shear
-  // (softer) and its sections' rotary inertia (heavier), each of order (h / l)^2, l =
-  // sqrt(t sqrt(E I / (rho A))) the deflected length: at t = 20 ms, l = 1.3 m = 6.4 h, 2.4 %.
-  // So the impulse is within 2.5 % of the closed form (measured: 0.15 % above it, the two
-  // nearly cancelling). The force itself rings as the loaded node rattles on the stiff
-  // contact; its impulse does not.
+  // out here (it adds about 1 % by 20 ms at h 0.2 m). Timoshenko's shear and rotary inertia
+  // matter only over the first few h / c_s = 0.25 ms, 1/80 of the 20 ms (the next test): so
+  // the impulse is Euler-Bernoulli's within 1 % (measured 0.15 % above it; doubling the shear
+  // stiffness or the rotary inertia moves it by 0.1 %, so this test does not see them). The
+  // force itself rings as the loaded node rattles on the stiff contact; its impulse does not.
   for (double dx : {0.02, 0.01}) {
     FloatingBeamInput in;
     in.thickness_m = 0.2, in.width_m = 1, in.length_m = 20, in.load_position_m = 0;
@@ -97,32 +96,52 @@ TEST(FloatingBeam, StruckAtItsEdgeItResistsAsTheEulerBernoulliBeamsImpedance) {
     const double K = std::pow(in.youngs_modulus_pa * b * h * h * h / 12, 0.25) *
                      std::pow(in.ice_density * b * h, 0.75);
     const double want = K * in.speed_m_s * std::sqrt(2 * t_end / kPi);
-    EXPECT_NEAR(impulse / want, 1.0, 0.025) << "dx " << dx;
+    EXPECT_NEAR(impulse / want, 1.0, 0.01) << "dx " << dx;
   }
 }
 
-TEST(FloatingBeam, ItsEnergyBooksCloseStruckAtABowsSpeedOrPressedUnderWater) {
+TEST(FloatingBeam, StruckItFirstResistsAsItsShearWaveDoes) {
+  // Within the first fraction of h / c_s after the edge is struck at v, Timoshenko's beam
+  // carries the blow in its shear wave: the section's shear strain is v / c_s, c_s =
+  // sqrt(kappa G / rho), so F = kappa G A v / c_s = A sqrt(kappa G rho) v, an impulse of that
+  // times t (Euler-Bernoulli's beam would need an infinite force). At h 0.2 m, c_s = 813 m/s:
+  // over t = 0.05 ms, 0.2 of h / c_s, on grids of h / 40 and h / 80 (the front crosses 8 and
+  // 16 cells). Within 3 %: the bending's share grows with t c_s / h, and the contact's spring
+  // (1e12 N/m: 2 % of the loader's travel) takes its part at the start; measured +1.4 % and
+  // +0.8 %. Twice the shear stiffness would move it by 30 %.
+  for (double dx : {0.005, 0.0025}) {
+    FloatingBeamInput in;
+    in.thickness_m = 0.2, in.width_m = 1, in.length_m = 2, in.load_position_m = 0;
+    in.dx_m = dx, in.speed_m_s = 0.1, in.flexural_strength_pa = 1e12, in.water_density = 0;
+    in.contact_stiffness_n_per_m = 1e12, in.end_time_s = 5e-5;
+    const FloatingBeamResult r = drive_floating_beam(in);
+    ASSERT_FALSE(r.broke);
+    const double t = static_cast<double>(r.steps) * r.dt_s, A = in.width_m * in.thickness_m;
+    const double G = in.youngs_modulus_pa / (2 * (1 + in.poisson));
+    const double want = A * std::sqrt(in.shear_coefficient * G * in.ice_density) * in.speed_m_s * t;
+    EXPECT_NEAR(r.loader_impulse_ns / want, 1.0, 0.03) << "dx " << dx;
+  }
+}
+
+TEST(FloatingBeam, ItsEnergyBooksClosePressedUnderWaterOrCrushedAtABowsSpeed) {
   // The loader's work (trapezoid over each step) = the beam's kinetic and elastic energy + the
   // contact spring's + the crushing's dissipation. Velocity Verlet's energy error is
-  // O((omega dt)^2) of the energy in the fastest modes; the crushing's book is exact per step.
-  // Within 0.5 %, rigid and crushing at a bow's speed, and at 0.1 m/s with the water's bounds,
-  // where the edge sinks 0.13 m, three times its 4.3 cm freeboard, before it breaks; at two
-  // spacings.
+  // O((omega dt)^2) of the energy in the fastest modes; the crushing's book takes the cap at
+  // each step's end, an error first order in dt (measured 0.28 % at dx 0.2 m, halving with
+  // it). Within 0.5 %, at two spacings: at 0.1 m/s (about 57 000 steps at dx 0.1 m) with and
+  // without the water's bounds, and crushed at a bow's speed (about 400 steps).
   struct Case {
     double speed, crushing;
     bool flooding;
   };
   for (double dx : {0.2, 0.1}) {
-    for (const Case& k : {Case{1.5, 0, false}, Case{1.5, 2e6, false}, Case{0.1, 0, true}}) {
+    for (const Case& k : {Case{0.1, 0, false}, Case{0.1, 0, true}, Case{1.5, 2e6, false}}) {
       FloatingBeamInput in;
       in.length_m = 60, in.dx_m = dx, in.speed_m_s = k.speed, in.flooding = k.flooding;
       in.crushing_strength_pa = k.crushing;
       in.crushing_area_per_depth_m = kPi * in.width_m;
       const FloatingBeamResult r = drive_floating_beam(in);
       ASSERT_TRUE(r.broke);
-      if (k.flooding) {
-        EXPECT_GT(r.loader_displacement_m, 2 * 0.8 * (1 - 970.0 / 1025));
-      }
       const double books = r.kinetic_j + r.elastic_j + r.crushing_j;
       EXPECT_NEAR(books / r.loader_work_j, 1.0, 0.005)
           << "dx " << dx << " speed " << k.speed << " crushing " << k.crushing;
@@ -130,11 +149,33 @@ TEST(FloatingBeam, ItsEnergyBooksCloseStruckAtABowsSpeedOrPressedUnderWater) {
   }
 }
 
+TEST(FloatingBeam, AnEdgePushedUnderWaterSoftensAndBreaksFartherOut) {
+  // With the water's bounds, a section pushed past its freeboard h (1 - rho_i / rho_w) (4.3 cm
+  // at h 0.8 m) adds no more buoyancy. Below it the beam is Hetenyi's; past it the edge needs
+  // less load for the same depth, and the moment's peak moves out as the flooded part stops
+  // holding the beam up. Pressed slowly (as the first test), its edge breaks 6 times the
+  // freeboard down: the crack is beyond Hetenyi's pi / (4 beta) by over 20 % (measured 1.46
+  // and 1.48 times at dx 0.4 and 0.2 m) and the failure load below 0.9 of his (measured 0.557);
+  // without the bounds, at his (the first test). At two spacings, coarser than the first test's:
+  // the flooded run is twice as long.
+  for (double dx : {0.8, 0.4}) {
+    FloatingBeamInput in = slow_edge(dx);
+    in.flooding = true;
+    const FloatingBeamResult r = drive_floating_beam(in);
+    ASSERT_TRUE(r.broke) << "dx " << dx;
+    EXPECT_GT(r.break_distance_m, 1.2 * hetenyi_crack_distance_m(in)) << "dx " << dx;
+    EXPECT_LT(r.force_at_break_n, 0.9 * hetenyi_failure_load_n(in)) << "dx " << dx;
+    EXPECT_GT(r.loader_displacement_m,
+              3 * in.thickness_m * (1 - in.ice_density / in.water_density));
+  }
+}
+
 TEST(FloatingBeam, MetAtABowsSpeedItBreaksNearTheLoadAndMetSlowlyAtHetenyisDistance) {
-  // A rigid loader meeting the edge at v sends a stress of order rho c v into it (the section's
-  // impedance, c = sqrt(E / rho) = 1436 m/s): 1.4 MPa at 1 m/s, three times sigma_f, so the
-  // beam fails where it is struck. At 0.03 m/s that stress is 42 kPa, a twelfth of sigma_f,
-  // and it fails in bending, at Hetenyi's distance (within 5 %: the impact rings on the water).
+  // A loader meeting the edge at v through a stiff contact (1e10 N/m here) sends a stress of
+  // order rho c v into it (the section's impedance, c = sqrt(E / rho) = 1436 m/s): 1.4 MPa at
+  // 1 m/s, three times sigma_f, so the beam fails where it is struck. At 0.03 m/s that stress is 42
+  // kPa, a twelfth of sigma_f, and it fails in bending, at Hetenyi's distance (within 5 %: the
+  // impact rings on the water).
   for (double dx : {0.2, 0.1}) {
     FloatingBeamInput in;
     in.length_m = 1.5 * kPi / hetenyi_beta_per_m(in), in.dx_m = dx;
@@ -189,5 +230,11 @@ TEST(FloatingBeam, RefusesABeamItCannotRunNamingTheInput) {
   EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
   in = FloatingBeamInput{};
   in.crushing_strength_pa = 2e6;  // without its area
+  EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
+  in = FloatingBeamInput{};
+  in.load_position_m = 1e300;  // far past the beam, and past what an int index holds
+  EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
+  in = FloatingBeamInput{};
+  in.flooding = true, in.ice_density = 1100;  // no freeboard to flood past
   EXPECT_THROW(drive_floating_beam(in), std::invalid_argument);
 }

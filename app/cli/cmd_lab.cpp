@@ -60,8 +60,8 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
         e["hetenyi"]["failure_load_n"] = p.ice.flexural_strength * b * h * h * beta / 1.934;
     }
     // The continuum's Timoshenko beam of the same size, material and loading (line loads on a
-    // scene that gives the material; lab/lab_test.h): rigid as the DEM's loader, and crushing
-    // as the hull's contact at wall.crushing_strength.
+    // scene that gives the material; lab/lab_test.h): through the DEM's loader contact, and
+    // crushing as the hull's contact at wall.crushing_strength.
     auto beam = [&](double at, double load, double when) {
       nlohmann::json c;
       c["first_break_distance_m"] = num(at);

@@ -60,9 +60,21 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   if (!(in.poisson > -1 && in.poisson < 0.5))
     throw std::invalid_argument("floating beam: poisson must be in (-1, 0.5), got " +
                                 std::to_string(in.poisson));
+  if (in.load_position_m > in.length_m)
+    throw std::invalid_argument("floating beam: load_position_m " +
+                                std::to_string(in.load_position_m) + " is beyond the beam's " +
+                                std::to_string(in.length_m) + " m");
+  if (in.flooding && in.ice_density >= in.water_density)
+    throw std::invalid_argument(
+        "floating beam: flooding needs ice lighter than the water (ice_density < "
+        "water_density): it has no freeboard otherwise");
   if (in.crushing_strength_pa > 0 && !(in.crushing_area_per_depth_m > 0))
     throw std::invalid_argument(
         "floating beam: crushing_strength_pa needs crushing_area_per_depth_m > 0");
+  if (in.length_m / in.dx_m > 1e7)
+    throw std::invalid_argument("floating beam: length_m / dx_m " +
+                                std::to_string(in.length_m / in.dx_m) +
+                                " cells is more than the 1e7 it runs");
   const int n_cells = std::max(4, static_cast<int>(std::lround(in.length_m / in.dx_m)));
   const double dx = in.length_m / n_cells;
   const int load = static_cast<int>(std::lround(in.load_position_m / dx));
@@ -161,6 +173,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   double p = contact(s);
   double next_sample = 0;
   double window_impulse = 0, window_start = 0;  // the current averaging window (N s, s)
+  long long windows_closed = 0;
   const long long max_steps = static_cast<long long>(std::ceil(in.end_time_s / dt));
   for (long long step = 0; step < max_steps; ++step) {
     for (int i = 0; i < nn; ++i) vw[i] += 0.5 * dt * (fw[i] + (i == load ? p : 0)) / m[i];
@@ -179,9 +192,13 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
     for (int j = 0; j < n_cells; ++j) vpsi[j] += 0.5 * dt * fpsi[j] / J;
     res.steps = step + 1;
     res.peak_force_n = std::max(res.peak_force_n, p);
-    if (in.average_window_s > 0 && t - window_start >= in.average_window_s) {
+    // Windows on a fixed grid, [k W, (k + 1) W), as the DEM's samples are; each closes at the
+    // first step past its end.
+    if (in.average_window_s > 0 && t >= window_start + in.average_window_s) {
       res.peak_mean_force_n = std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
-      window_impulse = 0, window_start = t;
+      ++windows_closed;
+      window_impulse = 0;
+      window_start = static_cast<double>(windows_closed) * in.average_window_s;
     }
     if (in.sample_every_s > 0 && t >= next_sample) {
       res.samples.push_back({t, p, w[load]});
@@ -193,7 +210,8 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
           (worst < 0 || std::abs(kappa[i]) > std::abs(kappa[worst])))
         worst = i;
     if (worst >= 0) {
-      if (in.average_window_s > 0 && t > window_start)  // the window the break cuts short
+      // A break within the first window: its mean from the start (no window is whole).
+      if (in.average_window_s > 0 && windows_closed == 0)
         res.peak_mean_force_n =
             std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
       res.broke = true;

@@ -15,14 +15,19 @@
 // Discretised on a staggered grid (w at nodes x_i = i dx, psi at the cells' centres, so that
 // shear and bending do not lock), as the energy
 //   U = sum_cells [kappa G A gamma^2 + E I (psi' )^2] dx / 2 + sum_nodes rho_w g b w^2 dx_i / 2
-// with lumped masses, stepped by velocity Verlet at 0.8 / omega_max, omega_max bounding the
-// grid's highest frequency (about 0.4 dx / sqrt(E / rho)). Its energy books close to the
-// step's second order (the tests check it).
+// with lumped masses, stepped by velocity Verlet at dt = 0.8 / omega_max, omega_max bounding
+// the grid's highest frequency (dt about 0.33 dx / sqrt(E / rho)). Its energy books close
+// within 0.5 % (the tests check it): the elastic part to the step's second order, the
+// crushing's dissipation to its first (the cap is booked at the step's end).
 //
 // The loader presses one node, `load_position_m` from the edge x = 0 (the DEM's roller sits
 // on the first particles in: about d / 2). It moves down at `speed_m_s` (reached over
 // `ramp_time_s` from rest, linearly; 0 = a step, an impact). It pushes and never pulls:
-// - rigid (crushing_strength_pa = 0): the node follows the loader while the loader pushes;
+// - elastic (crushing_strength_pa = 0): the loader pushes the node through a stiff spring,
+//   `contact_stiffness_n_per_m` (the lab passes the DEM's loader contact: contact.kn per
+//   particle across). At a bow's speed the spring takes much of the loader's travel over the
+//   first milliseconds, so where the beam first fails then depends on it (stiffer: nearer
+//   the load), as a DEM's edge does on its contact stiffness;
 // - crushing: the contact carries at most sigma_c a delta, delta the loader's overlap past
 //   the beam's top at the node and a (m^2 per m of overlap) the contact area's growth with it.
 //   A row of equal spheres of diameter d across b, each cut by a plane to depth delta, has
@@ -75,7 +80,8 @@ struct FloatingBeamResult {
   double break_distance_m = 0;  // that node's distance from the load (m)
   double force_at_break_n = 0;  // the loader's force then (N)
   double peak_force_n = 0;      // the loader's largest force up to the break (N)
-  // The largest of its window means up to the break, the last window's cut short by it (N).
+  // The largest of its means over whole windows before the break; for a break within the
+  // first window, the mean from the start to the break (N).
   double peak_mean_force_n = 0;
   double loader_displacement_m = 0;  // the loader's travel at the break (m)
   double loader_impulse_ns = 0;      // the time integral of the loader's force (N s)

@@ -667,7 +667,8 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     // The continuum's beam under the same loading. Its grid: a quarter of the thickness or of
     // a particle, whichever is finer (the first crack at a bow's speed forms a few of either
     // from the load; halving it moves that distance by about one spacing, the slow one's by
-    // under 1 %). The rigid loader's contact: the DEM's, one sphere pair per particle across.
+    // under 1 %). The loader's contact: the DEM's, one sphere pair per particle across (the
+    // distance at a bow's speed depends on it: floating_beam.h).
     analysis::FloatingBeamInput fb;
     fb.length_m = g.length, fb.width_m = b, fb.thickness_m = h;
     fb.youngs_modulus_pa = scene.ice.youngs_modulus;
@@ -680,11 +681,11 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     const double d = count_packing(spec).diameter;
     fb.dx_m = 0.25 * std::min(h, d);
     fb.contact_stiffness_n_per_m = scene.contact.kn * std::max(1.0, b / d);
-    const analysis::FloatingBeamResult rigid = analysis::drive_floating_beam(fb);
-    if (rigid.broke) {
-      res.continuum_break_distance = rigid.break_distance_m;
-      res.continuum_failure_load = rigid.peak_mean_force_n;
-      res.continuum_break_time = rigid.break_time_s;
+    const analysis::FloatingBeamResult elastic = analysis::drive_floating_beam(fb);
+    if (elastic.broke) {
+      res.continuum_break_distance = elastic.break_distance_m;
+      res.continuum_failure_load = elastic.peak_mean_force_n;
+      res.continuum_break_time = elastic.break_time_s;
     }
     if (scene.wall.crushing_strength > 0) {
       fb.crushing_strength_pa = scene.wall.crushing_strength;

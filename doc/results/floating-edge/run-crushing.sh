@@ -22,23 +22,26 @@ python3 - "$out" <<'PY' > doc/results/floating-edge/floating-edge-crushing.csv
 import json, math, os, sys
 out = sys.argv[1]
 print("thickness_m,crushing_strength_pa,speed_m_per_s,l_c_m,dem_first_break_m,dem_first_damage_m,"
-      "continuum_rigid_first_break_m,continuum_crushing_first_break_m,"
+      "continuum_elastic_first_break_m,continuum_crushing_first_break_m,"
       "continuum_crushing_over_l_c,continuum_crushing_failure_load_n,continuum_crushing_time_s")
+def r(x, n=None):  # rounded, or blank where lab.json has null (not measured)
+    return "" if x is None else round(x, n)
 rows = []
 for d in os.listdir(out):
     j = json.load(open(os.path.join(out, d, "lab.json")))
     e = j["floating_edge"]
     h = j["specimen"]["thickness_m"]
-    sc = e["continuum_crushing"]["crushing_strength_pa"]
     v = j["loading_rate_m_per_s"]
+    c = e.get("continuum", {})
+    k = e.get("continuum_crushing")
+    if k is None:
+        sys.exit("%s: lab.json has no continuum_crushing (did the beam not break?)" % d)
     # l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4), E 2 GPa, nu 0.3 (validation.md)
     lc = (2e9 * h ** 3 / (12 * (1 - 0.09) * 1025 * 9.81)) ** 0.25
-    c, k = e["continuum"], e["continuum_crushing"]
-    rows.append((h, sc, v, round(lc, 2), round(e["first_break_distance_m"], 2),
-                 round(e["first_damage_distance_m"], 2),
-                 round(c["first_break_distance_m"], 2), round(k["first_break_distance_m"], 2),
-                 round(k["first_break_distance_m"] / lc, 3), round(k["failure_load_n"]),
-                 round(k["break_time_s"], 4)))
+    rows.append((h, k["crushing_strength_pa"], v, round(lc, 2), r(e["first_break_distance_m"], 2),
+                 r(e["first_damage_distance_m"], 2), r(c.get("first_break_distance_m"), 2),
+                 r(k["first_break_distance_m"], 2), r(k["first_break_distance_m"] / lc, 3),
+                 r(k["failure_load_n"]), r(k["break_time_s"], 4)))
 for r in sorted(rows):
     print(",".join(str(x) for x in r))
 PY

@@ -27,12 +27,13 @@ print("loader,speed_m_per_s,peak_force_n,first_break_m,crack_median_m,hetenyi_cr
       "first_damage_m,first_damage_time_s,"
       "continuum_first_break_m,continuum_failure_load_n,continuum_time_s,"
       "crushing_first_break_m,crushing_failure_load_n,crushing_time_s")
+def r(x, n=None):  # rounded, or blank where lab.json has null (not measured)
+    return "" if x is None else round(x, n)
 def beam(e, name):  # the continuum's first failure: distance (m) and load (N); blank for a patch
     c = e.get(name)
     if c is None:
         return ["", "", ""]
-    return [round(c["first_break_distance_m"], 2), round(c["failure_load_n"]),
-            round(c["break_time_s"], 4)]
+    return [r(c["first_break_distance_m"], 2), r(c["failure_load_n"]), r(c["break_time_s"], 4)]
 def key(d):
     v = d.split("-v")[1] if "-v" in d else "0"
     return (d.split("-")[0], float(v))
@@ -40,11 +41,10 @@ for d in sorted(os.listdir(out), key=key):
     j = json.load(open(os.path.join(out, d, "lab.json")))
     e = j["floating_edge"]
     v = d.split("-v")[1] if "-v" in d else "quasi-static"
-    print(",".join(str(x) for x in [d.split("-")[0], v, round(j["peak_force"]),
-          e["first_break_distance_m"] and round(e["first_break_distance_m"], 2),
-          e["crack_distance_m"] and round(e["crack_distance_m"], 2),
-          round(e["hetenyi"]["crack_distance_m"], 2), j["bonds_broken"],
-          round(e["first_damage_distance_m"], 2), round(e["first_damage_time_s"], 4)] +
+    print(",".join(str(x) for x in [d.split("-")[0], v, r(j["peak_force"]),
+          r(e["first_break_distance_m"], 2), r(e["crack_distance_m"], 2),
+          r(e["hetenyi"]["crack_distance_m"], 2), j["bonds_broken"],
+          r(e["first_damage_distance_m"], 2), r(e["first_damage_time_s"], 4)] +
           beam(e, "continuum") +
           beam(e, "continuum_crushing")))
 PY
