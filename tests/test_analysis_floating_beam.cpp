@@ -9,6 +9,7 @@
 #include <string>
 
 #include "analysis/floating_beam.h"
+#include "run_helpers.h"
 
 using namespace icedem::analysis;
 
@@ -40,6 +41,7 @@ TEST(FloatingBeam, PressedSlowlyAtItsEdgeItFailsAtHetenyisLoadAndDistance) {
   // shear's (Timoshenko against Hetenyi's Euler-Bernoulli beam) O((beta h)^2 E / (kappa G)),
   // 1e-2: 1 %. The crack is at a node: within one spacing and 1 % of the closed form.
   for (double dx : {0.4, 0.2}) {
+    if (icedem::test::short_runs() && dx < 0.4) break;  // under the sanitizers, one grid
     const FloatingBeamInput in = slow_edge(dx);
     const FloatingBeamResult r = drive_floating_beam(in);
     ASSERT_TRUE(r.broke) << "dx " << dx;
@@ -159,6 +161,7 @@ TEST(FloatingBeam, AnEdgePushedUnderWaterSoftensAndBreaksFartherOut) {
   // without the bounds, at his (the first test). At two spacings, coarser than the first test's:
   // the flooded run is twice as long.
   for (double dx : {0.8, 0.4}) {
+    if (icedem::test::short_runs() && dx < 0.8) break;  // under the sanitizers, one grid
     FloatingBeamInput in = slow_edge(dx);
     in.flooding = true;
     const FloatingBeamResult r = drive_floating_beam(in);

@@ -114,17 +114,26 @@ TEST(LabFloatingEdge, StiffnessFailureLoadAndCrackFollowHetenyiOnOneAndTwoCubicL
 // quasi-statically. The bound, within 3 spacings (1.8 m), is under a quarter of pi / (4 beta) =
 // 7.6 m: the failure is local. A bow at 5 knots with a 30 deg stem drives the ice's edge down
 // at v tan 30 deg = 1.5 m/s. Under the sanitizers (short_runs()), 1 m/s only.
+//
+// The continuum's beam of the same ice (the bending test's E and sigma_f given as the scene's
+// material, so the lab runs it beside the DEM), struck through the same loader contact, fails
+// within the same 3 spacings of the load (measured: 1.05 m at 0.3 m/s, 0.75 m at 1 m/s).
 TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMomentPeaks) {
-  const Params p = light_cubic(1);
+  Params p = light_cubic(1);
   const double spacing = p.ice.particle_diameter;
+  const LabResult bend = run(p, LabTest::kThreePointBending, 0);
+  p.ice.youngs_modulus = bend.modulus;
+  p.ice.flexural_strength = bend.strength;
   for (double v : {0.3, 1.0}) {
     if (short_runs() && v < 1.0) continue;  // under the sanitizers, one speed: the same code
     const LabResult e = run(p, LabTest::kFloatingEdge, 0, v);
     std::printf(
         "[lab] floating edge met at %.2g m/s: first bond broken %.3g m from the load, peak %.4g "
-        "N\n",
-        v, e.first_break_distance, e.peak_force);
+        "N; the continuum's beam fails %.3g m from it\n",
+        v, e.first_break_distance, e.peak_force, e.continuum_break_distance);
     EXPECT_LE(e.first_break_distance, 3 * spacing) << v << " m/s";
+    ASSERT_TRUE(std::isfinite(e.continuum_break_distance)) << v << " m/s";
+    EXPECT_LE(e.continuum_break_distance, 3 * spacing) << v << " m/s";
   }
 }
 
@@ -141,6 +150,9 @@ TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMome
 // - loaded slowly, the first bond past its strength is the one that breaks, within a spacing:
 //   the moment that starts its softening goes on growing through it.
 TEST(LabFloatingEdge, ARealIceEdgeFloodsAndBreaksWhereTheContinuumsFloodingBeamDoes) {
+  // 50 s under the sanitizers; the lab's call of the continuum's beam runs there in the impact
+  // test above.
+  if (short_runs()) GTEST_SKIP() << "long: the normal build runs it (scripts/test.sh)";
   Params p = light_cubic(1);
   p.ice.density = 970;
   const LabResult bend = run(p, LabTest::kThreePointBending, 0);
