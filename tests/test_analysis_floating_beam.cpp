@@ -176,9 +176,11 @@ TEST(FloatingBeam, AnEdgePushedUnderWaterSoftensAndBreaksFartherOut) {
 TEST(FloatingBeam, MetAtABowsSpeedItBreaksNearTheLoadAndMetSlowlyAtHetenyisDistance) {
   // A loader meeting the edge at v through a stiff contact (1e10 N/m here) sends a stress of
   // order rho c v into it (the section's impedance, c = sqrt(E / rho) = 1436 m/s): 1.4 MPa at
-  // 1 m/s, three times sigma_f, so the beam fails where it is struck. At 0.03 m/s that stress is 42
-  // kPa, a twelfth of sigma_f, and it fails in bending, at Hetenyi's distance (within 5 %: the
-  // impact rings on the water).
+  // 1 m/s, three times sigma_f, so the beam fails where it is struck. At 0.03 m/s that stress is
+  // 42 kPa, a twelfth of sigma_f, and it fails in bending where the moment peaks: within 0.73 to
+  // 1.31 times pi / (4 beta), the range over which exp(-u) sin(u) stays within 5 % of its peak
+  // (the impact rings on the water, and where along that flat peak the beam first fails moves
+  // with it: 10.6 to 16.2 m on beams of 62 to 66 m with the water's bounds).
   for (double dx : {0.2, 0.1}) {
     FloatingBeamInput in;
     in.length_m = 1.5 * kPi / hetenyi_beta_per_m(in), in.dx_m = dx;
@@ -190,9 +192,8 @@ TEST(FloatingBeam, MetAtABowsSpeedItBreaksNearTheLoadAndMetSlowlyAtHetenyisDista
     in.speed_m_s = 0.03;
     const FloatingBeamResult slow = drive_floating_beam(in);
     ASSERT_TRUE(slow.broke);
-    EXPECT_NEAR(slow.break_distance_m, hetenyi_crack_distance_m(in),
-                0.05 * hetenyi_crack_distance_m(in))
-        << "dx " << dx;
+    EXPECT_GE(slow.break_distance_m, 0.73 * hetenyi_crack_distance_m(in)) << "dx " << dx;
+    EXPECT_LE(slow.break_distance_m, 1.31 * hetenyi_crack_distance_m(in)) << "dx " << dx;
   }
 }
 

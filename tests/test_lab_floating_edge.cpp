@@ -130,10 +130,10 @@ TEST(LabFloatingEdge, AnImpactAtAShipsSpeedBreaksTheEdgeAtTheLoadNotWhereTheMome
     std::printf(
         "[lab] floating edge met at %.2g m/s: first bond broken %.3g m from the load, peak %.4g "
         "N; the continuum's beam fails %.3g m from it\n",
-        v, e.first_break_distance, e.peak_force, e.continuum_break_distance);
+        v, e.first_break_distance, e.peak_force, e.continuum.distance);
     EXPECT_LE(e.first_break_distance, 3 * spacing) << v << " m/s";
-    ASSERT_TRUE(std::isfinite(e.continuum_break_distance)) << v << " m/s";
-    EXPECT_LE(e.continuum_break_distance, 3 * spacing) << v << " m/s";
+    ASSERT_TRUE(std::isfinite(e.continuum.distance)) << v << " m/s";
+    EXPECT_LE(e.continuum.distance, 3 * spacing) << v << " m/s";
   }
 }
 
@@ -163,12 +163,11 @@ TEST(LabFloatingEdge, ARealIceEdgeFloodsAndBreaksWhereTheContinuumsFloodingBeamD
   std::printf(
       "[lab] floating edge, 970 kg/m^3: crack (first break) %.3g m, the continuum's flooding beam "
       "%.3g m, pi/(4 beta) %.3g m; failure load %.4g N, the continuum's %.4g N\n",
-      e.first_break_distance, e.continuum_break_distance, x_peak, e.peak_force,
-      e.continuum_failure_load);
-  ASSERT_TRUE(std::isfinite(e.continuum_break_distance));
-  EXPECT_NEAR(e.first_break_distance, e.continuum_break_distance, 0.1 * e.continuum_break_distance);
-  EXPECT_GT(e.continuum_break_distance, 1.1 * x_peak);
-  EXPECT_NEAR(e.peak_force, e.continuum_failure_load, 0.1 * e.continuum_failure_load);
+      e.first_break_distance, e.continuum.distance, x_peak, e.peak_force, e.continuum.load);
+  ASSERT_TRUE(std::isfinite(e.continuum.distance));
+  EXPECT_NEAR(e.first_break_distance, e.continuum.distance, 0.1 * e.continuum.distance);
+  EXPECT_GT(e.continuum.distance, 1.1 * x_peak);
+  EXPECT_NEAR(e.peak_force, e.continuum.load, 0.1 * e.continuum.load);
   EXPECT_NEAR(e.first_damage_distance, e.first_break_distance, p.ice.particle_diameter);
 }
 

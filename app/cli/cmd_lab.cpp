@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/floating_beam.h"
 #include "cli/commands.h"
 #include "cli/plots.h"
 #include "common/args.h"
@@ -52,29 +53,30 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
     // The closed forms on the material the scene gives (ice.youngs_modulus,
     // ice.flexural_strength), where it gives it.
     if (p.ice.youngs_modulus > 0) {
-      const double beta = std::pow(3 * rho_w * g / (p.ice.youngs_modulus * h * h * h), 0.25);
+      analysis::FloatingBeamInput beam;
+      beam.width_m = b, beam.thickness_m = h, beam.youngs_modulus_pa = p.ice.youngs_modulus;
+      beam.water_density = rho_w, beam.gravity = g;
+      beam.flexural_strength_pa = p.ice.flexural_strength;
+      const double beta = analysis::hetenyi_beta_per_m(beam);
       e["hetenyi"]["beta_per_m"] = beta;
       e["hetenyi"]["edge_stiffness_n_per_m"] = rho_w * g * b / (2 * beta);
-      e["hetenyi"]["crack_distance_m"] = 0.25 * kPi / beta;
+      e["hetenyi"]["crack_distance_m"] = analysis::hetenyi_crack_distance_m(beam);
       if (p.ice.flexural_strength > 0)
-        e["hetenyi"]["failure_load_n"] = p.ice.flexural_strength * b * h * h * beta / 1.934;
+        e["hetenyi"]["failure_load_n"] = analysis::hetenyi_failure_load_n(beam);
     }
     // The continuum's Timoshenko beam of the same size, material and loading (line loads on a
     // scene that gives the material; lab/lab_test.h): through the DEM's loader contact, and
     // crushing as the hull's contact at wall.crushing_strength.
-    auto beam = [&](double at, double load, double when) {
+    auto failure = [&](const LabResult::BeamFailure& f) {
       nlohmann::json c;
-      c["first_break_distance_m"] = num(at);
-      c["failure_load_n"] = num(load);
-      c["break_time_s"] = num(when);
+      c["first_break_distance_m"] = num(f.distance);
+      c["failure_load_n"] = num(f.load);
+      c["break_time_s"] = num(f.time);
       return c;
     };
-    if (std::isfinite(r.continuum_break_distance))
-      e["continuum"] =
-          beam(r.continuum_break_distance, r.continuum_failure_load, r.continuum_break_time);
-    if (std::isfinite(r.crushing_break_distance)) {
-      e["continuum_crushing"] =
-          beam(r.crushing_break_distance, r.crushing_failure_load, r.crushing_break_time);
+    if (std::isfinite(r.continuum.distance)) e["continuum"] = failure(r.continuum);
+    if (std::isfinite(r.continuum_crushing.distance)) {
+      e["continuum_crushing"] = failure(r.continuum_crushing);
       e["continuum_crushing"]["crushing_strength_pa"] = p.wall.crushing_strength;
     }
     j["floating_edge"] = e;
@@ -91,14 +93,25 @@ nlohmann::json lab_json(const Params& p, const LabResult& r, const LabOptions& o
   return j;
 }
 
+// curve.csv; with the continuum's beam beside a floating edge, its force (`continuum_force`,
+// blank after it broke).
 std::string lab_curve_csv(const LabResult& r) {
-  std::string out = r.test == LabTest::kCompression ? "t,displacement,shortening,force\n"
-                                                    : "t,displacement,deflection,force\n";
-  char buf[128];
+  const bool beam = !r.continuum_force.empty();
+  std::string out = r.test == LabTest::kCompression ? "t,displacement,shortening,force"
+                                                    : "t,displacement,deflection,force";
+  out += beam ? ",continuum_force\n" : "\n";
+  char buf[160];
   for (size_t k = 0; k < r.t.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g,%.9g\n", r.t[k], r.displacement[k],
+    std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g,%.9g", r.t[k], r.displacement[k],
                   r.deflection[k], r.force[k]);
     out += buf;
+    if (beam) {
+      buf[0] = '\0';
+      if (std::isfinite(r.continuum_force[k]))
+        std::snprintf(buf, sizeof buf, "%.9g", r.continuum_force[k]);
+      out += std::string(",") + buf;
+    }
+    out += "\n";
   }
   return out;
 }
@@ -250,17 +263,17 @@ int cmd_lab(int argc, char** argv) {
         "pi/(4 beta) %.3g m\n",
         r.edge_stiffness, r.beta, r.beta_shape, r.crack_distance, r.first_break_distance,
         r.first_damage_distance, r.first_damage_time, r.lever);
-  if (std::isfinite(r.continuum_break_distance))
-    std::printf(
-        "the continuum's beam, same loading: first fails %.3g m from the load at %.4g kN after "
-        "%.3g s\n",
-        r.continuum_break_distance, r.continuum_failure_load / 1e3, r.continuum_break_time);
-  if (std::isfinite(r.crushing_break_distance))
-    std::printf(
-        "the continuum's beam, loader crushing at %.3g MPa: first fails %.3g m from the load at "
-        "%.4g kN after %.3g s\n",
-        p.wall.crushing_strength / 1e6, r.crushing_break_distance, r.crushing_failure_load / 1e3,
-        r.crushing_break_time);
+  auto print_failure = [](const char* loader, const LabResult::BeamFailure& f) {
+    if (std::isfinite(f.distance))
+      std::printf(
+          "the continuum's beam, %s: first fails %.3g m from the load at %.4g kN after %.3g s\n",
+          loader, f.distance, f.load / 1e3, f.time);
+  };
+  print_failure("same loading", r.continuum);
+  char crushing[64];
+  std::snprintf(crushing, sizeof crushing, "loader crushing at %.3g MPa",
+                p.wall.crushing_strength / 1e6);
+  print_failure(crushing, r.continuum_crushing);
   return app::kExitOk;
 }
 

@@ -23,9 +23,14 @@ void require_non_negative(double v, const char* name) {
 
 }  // namespace
 
+double hetenyi_beta_per_m(double youngs_modulus_pa, double thickness_m, double water_density,
+                          double gravity) {
+  const double h = thickness_m;
+  return std::pow(3 * water_density * gravity / (youngs_modulus_pa * h * h * h), 0.25);
+}
+
 double hetenyi_beta_per_m(const FloatingBeamInput& in) {
-  const double h = in.thickness_m;
-  return std::pow(3 * in.water_density * in.gravity / (in.youngs_modulus_pa * h * h * h), 0.25);
+  return hetenyi_beta_per_m(in.youngs_modulus_pa, in.thickness_m, in.water_density, in.gravity);
 }
 
 double hetenyi_failure_load_n(const FloatingBeamInput& in) {
@@ -55,7 +60,6 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   require_positive(in.contact_stiffness_n_per_m, "contact_stiffness_n_per_m");
   require_positive(in.dx_m, "dx_m");
   require_positive(in.end_time_s, "end_time_s");
-  require_non_negative(in.sample_every_s, "sample_every_s");
   require_non_negative(in.average_window_s, "average_window_s");
   if (!(in.poisson > -1 && in.poisson < 0.5))
     throw std::invalid_argument("floating beam: poisson must be in (-1, 0.5), got " +
@@ -171,9 +175,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
   double t = 0, s = 0;
   internal();
   double p = contact(s);
-  double next_sample = 0;
   double window_impulse = 0, window_start = 0;  // the current averaging window (N s, s)
-  long long windows_closed = 0;
   const long long max_steps = static_cast<long long>(std::ceil(in.end_time_s / dt));
   for (long long step = 0; step < max_steps; ++step) {
     for (int i = 0; i < nn; ++i) vw[i] += 0.5 * dt * (fw[i] + (i == load ? p : 0)) / m[i];
@@ -191,18 +193,14 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
     for (int i = 0; i < nn; ++i) vw[i] += 0.5 * dt * (fw[i] + (i == load ? p : 0)) / m[i];
     for (int j = 0; j < n_cells; ++j) vpsi[j] += 0.5 * dt * fpsi[j] / J;
     res.steps = step + 1;
-    res.peak_force_n = std::max(res.peak_force_n, p);
     // Windows on a fixed grid, [k W, (k + 1) W), as the DEM's samples are; each closes at the
     // first step past its end.
     if (in.average_window_s > 0 && t >= window_start + in.average_window_s) {
-      res.peak_mean_force_n = std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
-      ++windows_closed;
+      const double mean = window_impulse / (t - window_start);
+      res.peak_mean_force_n = std::max(res.peak_mean_force_n, mean);
+      res.samples.push_back({t, mean, w[load]});
       window_impulse = 0;
-      window_start = static_cast<double>(windows_closed) * in.average_window_s;
-    }
-    if (in.sample_every_s > 0 && t >= next_sample) {
-      res.samples.push_back({t, p, w[load]});
-      next_sample += in.sample_every_s;
+      window_start = static_cast<double>(res.samples.size()) * in.average_window_s;
     }
     int worst = -1;
     for (int i = 1; i < n_cells; ++i)
@@ -211,7 +209,7 @@ FloatingBeamResult drive_floating_beam(const FloatingBeamInput& in) {
         worst = i;
     if (worst >= 0) {
       // A break within the first window: its mean from the start (no window is whole).
-      if (in.average_window_s > 0 && windows_closed == 0)
+      if (in.average_window_s > 0 && res.samples.empty())
         res.peak_mean_force_n =
             std::max(res.peak_mean_force_n, window_impulse / (t - window_start));
       res.broke = true;

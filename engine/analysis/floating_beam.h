@@ -37,7 +37,7 @@
 //
 // The beam fails where the outer fibre's stress 6 |M| / (b h^2) first reaches sigma_f, M =
 // E I psi_x at a node: the result is that time, that node's distance from the load, and the
-// loader's force then (its largest so far). SI units throughout.
+// loader's force then and as a measured load (its window means). SI units throughout.
 #pragma once
 #include <vector>
 
@@ -67,11 +67,10 @@ struct FloatingBeamInput {
   bool flooding = false;
   double dx_m = 0.05;      // the grid's spacing (m)
   double end_time_s = 10;  // stop here if the beam has not failed by then (s)
-  // The loader's force is also averaged over consecutive windows of this length (s; 0 = none):
-  // a measured load is a mean over its sampling time, and a rigid loader's force rings.
+  // The loader's force is also averaged over windows of this length on a fixed grid, [k W,
+  // (k + 1) W) (s; 0 = none), as a measured load is a mean over its sampling time (the lab's
+  // curve's), and a stiff contact's force rings.
   double average_window_s = 0;
-  // Optional record: the loader's force every `sample_every_s` (0 = none).
-  double sample_every_s = 0;
 };
 
 struct FloatingBeamResult {
@@ -79,7 +78,6 @@ struct FloatingBeamResult {
   double break_time_s = 0;      // when 6 |M| / (b h^2) first reached sigma_f (s)
   double break_distance_m = 0;  // that node's distance from the load (m)
   double force_at_break_n = 0;  // the loader's force then (N)
-  double peak_force_n = 0;      // the loader's largest force up to the break (N)
   // The largest of its means over whole windows before the break; for a break within the
   // first window, the mean from the start to the break (N).
   double peak_mean_force_n = 0;
@@ -91,7 +89,9 @@ struct FloatingBeamResult {
   // Energy books at the end (J): the loader's work, and the beam's kinetic and elastic energy
   // and the crushing's dissipation; work = kinetic + elastic + crushing to the step's order.
   double loader_work_j = 0, kinetic_j = 0, elastic_j = 0, crushing_j = 0;
-  // The samples asked for: time (s), the loader's force (N), the loaded node's deflection (m).
+  // One per closed window: its end (s), the loader's mean force over it (N), the loaded
+  // node's deflection then (m). peak_mean_force_n is the largest of these forces, or the
+  // cut-short first window's.
   struct Sample {
     double t, force, deflection;
   };
@@ -101,6 +101,8 @@ struct FloatingBeamResult {
 // Hetenyi's semi-infinite floating beam under an edge load (validation.md, "Beams"), for the
 // beam above: beta = (3 rho_w g / (E h^3))^(1/4) (1/m), the first crack at pi / (4 beta) (m),
 // at the load sigma_f b h^2 beta / 1.934 (N).
+double hetenyi_beta_per_m(double youngs_modulus_pa, double thickness_m, double water_density,
+                          double gravity);
 double hetenyi_beta_per_m(const FloatingBeamInput& in);
 double hetenyi_failure_load_n(const FloatingBeamInput& in);
 double hetenyi_crack_distance_m(const FloatingBeamInput& in);

@@ -133,8 +133,7 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
                            ? scene.ice.youngs_modulus
                            : std::max(scene.bond.modulus * kPi * lam * lam / 4, 1.0);
   // Hetenyi's wavenumber, (3 rho_w g / (E h^3))^(1/4) (1/m).
-  const double beta_est =
-      floating ? std::pow(3 * rho_w * grav / (E_est * h * h * h), 0.25) : 1.0 / h;
+  const double beta_est = floating ? analysis::hetenyi_beta_per_m(E_est, h, rho_w, grav) : 1.0 / h;
   PackingSpec spec = packing_spec(scene.ice);
   Geometry g = geometry(o.test, h, count_packing(spec).diameter, beta_est, o);
   spec.seed += static_cast<uint64_t>(o.seed_offset);
@@ -681,21 +680,22 @@ LabResult run_lab_test(const Params& scene, const LabOptions& o,
     const double d = count_packing(spec).diameter;
     fb.dx_m = 0.25 * std::min(h, d);
     fb.contact_stiffness_n_per_m = scene.contact.kn * std::max(1.0, b / d);
+    auto failure = [](const analysis::FloatingBeamResult& r) {
+      LabResult::BeamFailure f;
+      if (r.broke) f = {r.break_distance_m, r.peak_mean_force_n, r.break_time_s};
+      return f;
+    };
     const analysis::FloatingBeamResult elastic = analysis::drive_floating_beam(fb);
-    if (elastic.broke) {
-      res.continuum_break_distance = elastic.break_distance_m;
-      res.continuum_failure_load = elastic.peak_mean_force_n;
-      res.continuum_break_time = elastic.break_time_s;
-    }
+    res.continuum = failure(elastic);
+    // Its window means beside the DEM's samples: both close window k at the first step past
+    // (k + 1) W.
+    res.continuum_force.assign(res.t.size(), NAN);
+    for (size_t q = 0; q < elastic.samples.size() && q < res.t.size(); ++q)
+      res.continuum_force[q] = elastic.samples[q].force;
     if (scene.wall.crushing_strength > 0) {
       fb.crushing_strength_pa = scene.wall.crushing_strength;
       fb.crushing_area_per_depth_m = kPi * b;
-      const analysis::FloatingBeamResult crushing = analysis::drive_floating_beam(fb);
-      if (crushing.broke) {
-        res.crushing_break_distance = crushing.break_distance_m;
-        res.crushing_failure_load = crushing.peak_mean_force_n;
-        res.crushing_break_time = crushing.break_time_s;
-      }
+      res.continuum_crushing = failure(analysis::drive_floating_beam(fb));
     }
   }
   if (at_end) at_end(sim);

@@ -93,15 +93,21 @@ struct LabResult {
   // Floating edge loaded across the whole width (a line load), on a scene that gives
   // ice.youngs_modulus and ice.flexural_strength: the continuum's Timoshenko beam
   // (analysis/floating_beam.h) of the same size, material, loader position and loading, pressed
-  // through the DEM's loader contact, elastic as the DEM's is: the distance from the load where its
-  // outer fibre first reaches sigma_f (m), the loader's force as the DEM's is measured (the largest
-  // of its means over the samples' windows before then, on the DEM's grid of windows; from the
-  // start for a break within the first) (N) and that time (s). And the same beam under a loader
-  // that crushes as the hull's contact does at the scene's wall.crushing_strength (capped at
-  // sigma_c pi b delta: a row of spheres across b), where the scene sets it. NAN otherwise: a patch
-  // load is two-dimensional, which this beam is not.
-  double continuum_break_distance = NAN, continuum_failure_load = NAN, continuum_break_time = NAN;
-  double crushing_break_distance = NAN, crushing_failure_load = NAN, crushing_break_time = NAN;
+  // through the DEM's loader contact, elastic as the DEM's is (`continuum`), and the same beam
+  // under a loader that crushes as the hull's contact does at the scene's wall.crushing_strength
+  // (capped at sigma_c pi b delta: a row of spheres across b; `continuum_crushing`), where the
+  // scene sets it. Each: the distance from the load where its outer fibre first reaches sigma_f
+  // (m), the loader's force as the DEM's is measured (the largest of its means over the
+  // samples' windows before then, on the DEM's grid of windows; from the start for a break
+  // within the first) (N), and that time (s). NAN otherwise: a patch load is two-dimensional,
+  // which this beam is not.
+  struct BeamFailure {
+    double distance = NAN, load = NAN, time = NAN;  // m, N, s
+  };
+  BeamFailure continuum, continuum_crushing;
+  // The elastic-contact beam's loader force, the mean over each sample's window as `force`
+  // is, at each sample of `t` (N; NAN after it broke, or without the beam).
+  std::vector<double> continuum_force;
   // The load-displacement curve, one sample per 1 % of the estimated failure time.
   std::vector<double> t, displacement, deflection, force;  // s, m (loader), m (specimen's own), N
 };
